@@ -332,6 +332,41 @@ def _step(p: dict, cols, tol: float) -> None:
     p["mode"] = "trial"
 
 
+def newton_speculative(fun: Callable[[np.ndarray], np.ndarray], z0: np.ndarray, caps: np.ndarray, tol: float,
+                       max_iter: int):
+    """:func:`newton_batched` with each trial point evaluated in one batch with the Jacobian columns about it.
+
+    The iterates are those of :func:`newton_batched` (the same forward-difference
+    Jacobian, caps, line search; to round-off), computed by :func:`newton_many`
+    for one problem: a Newton iteration costs one call of ``fun`` (n + 1 rows)
+    instead of two (1 row, then n rows), and the last trial point, when the
+    quadratic convergence predicts that it converges, is evaluated alone. For a
+    ``fun`` whose cost is mostly per call (small batches), about half the time.
+
+    Returns
+    -------
+    z, residual, iterations, converged
+        As :func:`newton_batched`; a ``fun`` that raises ends the iteration not
+        converged with the last iterate (residual NaN).
+    """
+    z_start = np.array(z0, float)
+    box: dict = {}
+    pending = [(0, z_start)]
+
+    def start():
+        out = list(pending)
+        pending.clear()
+        return out
+
+    def finish(key, z, residual, iterations, converged, payload, row):
+        box.update(z=z, res=residual, it=iterations, ok=converged)
+
+    newton_many(lambda keys, zz: (fun(zz), None), start, finish, caps, tol, max_iter)
+    if box.get("z") is None:
+        return z_start, np.full(z_start.shape, np.nan), 0, False
+    return box["z"], box["res"], box["it"], bool(box["ok"])
+
+
 def newton_elementwise(fun: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], x0, tolerance, max_iter: int,
                        max_step: float = np.inf):
     """Independent scalar Newton iterations, one per array element, with an analytic derivative.

@@ -414,11 +414,15 @@ class _ExponentialStepper:
     the exact nacelle angle at each step's end. The derivatives are evaluated at the step's start state.
     """
 
-    def __init__(self, loop: TransitionLoop, h: float):
-        from tiltrotor.dynamics.solve import exponential_euler_matrix
+    def __init__(self, loop: TransitionLoop, h: float, order: int = 1):
+        from tiltrotor.dynamics.solve import exponential_euler_matrix, exponential_phi_matrices
 
-        self.loop, self.h, self._phi, self._expm = loop, float(h), {}, exponential_euler_matrix
+        if order not in (1, 2):
+            raise InputError(f"transition: the exponential method's order must be 1 or 2, got {order!r}")
+        self.loop, self.h, self.order, self._phi = loop, float(h), int(order), {}
+        self._expm = exponential_euler_matrix if order == 1 else exponential_phi_matrices
         self._history: list = []
+        self._previous = None                          # (x_n-1, f_n-1) of the second-order method
         sch = loop.schedule
         b = sch.nacelle
         xr = np.zeros((b.size, 12))
@@ -480,8 +484,8 @@ class _ExponentialStepper:
         j[:12] += bp[:, live] @ dudx[live]
         return j
 
-    def matrix(self, k: int, saturated) -> np.ndarray:
-        """h phi_1(h J) of :meth:`jacobian`, cached per (point, saturation pattern)."""
+    def matrix(self, k: int, saturated):
+        """h phi_1(h J) of :meth:`jacobian` (order 2: the pair h phi_1, h phi_2), cached per (point, saturation pattern)."""
         key = (k, tuple(bool(v) for v in saturated))
         phi = self._phi.get(key)
         if phi is None:
@@ -520,16 +524,30 @@ class _ExponentialStepper:
         beta = min(max(float(x[12]), b[0]), b[-1])
         k = int(np.clip(np.searchsorted(b, beta) - 1, 0, b.size - 2))
         w = (beta - b[k]) / (b[k + 1] - b[k])
-        phi = (1.0 - w) * self.matrix(k, sat) + w * self.matrix(k + 1, sat)
-        return x + phi @ f
+        if self.order == 1:
+            phi = (1.0 - w) * self.matrix(k, sat) + w * self.matrix(k + 1, sat)
+            return x + phi @ f
+        (p1a, p2a), (p1b, p2b) = self.matrix(k, sat), self.matrix(k + 1, sat)
+        y = x + ((1.0 - w) * p1a + w * p1b) @ f
+        if self._previous is not None:
+            # the second-order term h phi_2 (N_n - N_n-1), N = f - J x the part the Jacobian leaves (rows of the
+            # rigid body; the nacelle's increment is exact already): exponential Adams-Bashforth 2
+            x0, f0 = self._previous
+            jac = (1.0 - w) * self.jacobian(k, sat) + w * self.jacobian(k + 1, sat)
+            dn = f - f0 - jac @ (x - x0)
+            dn[12] = 0.0
+            y = y + ((1.0 - w) * p2a + w * p2b) @ dn
+        self._previous = (x.copy(), f.copy())
+        return y
 
 
-METHODS = ("rk4", "exponential")
+METHODS = ("rk4", "exponential", "exponential2")
 
 
 def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule | None = None,
                    acceleration: float = 0.75, settle: float = 8.0, step: float = 0.05, record: float = 0.1,
-                   bandwidth: float = 2.0, duration: float | None = None, method: str = "rk4") -> TransitionResult:
+                   bandwidth: float = 2.0, duration: float | None = None, method: str = "rk4",
+                   rotor_tol: float | None = None) -> TransitionResult:
     """Fly the transition from the hover trim to the cruise trim of the schedule (or back).
 
     Parameters
@@ -552,9 +570,14 @@ def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule
         Of the nacelle servo [1/s].
     duration : float, optional
         Total flight time [s] (default ramp + settle).
-    method : {'rk4', 'exponential'}
-        Classical Runge-Kutta (4 derivative calls per step) or the exponential Euler method with the
-        schedule's closed-loop Jacobians (1 call per step; module docstring, :class:`_ExponentialStepper`).
+    method : {'rk4', 'exponential', 'exponential2'}
+        Classical Runge-Kutta (4 derivative calls per step), the exponential Euler method with the
+        schedule's closed-loop Jacobians (1 call per step; module docstring, :class:`_ExponentialStepper`)
+        or its second-order multistep form (exponential Adams-Bashforth 2, 1 call per step, run at 0.2-0.5 s).
+    rotor_tol : float, optional
+        Bound on the quasi-static rotor equations during the flight (default the flight model's, 1e-13).
+        Whatever the method, the rotor solve evaluates each Newton trial point with its Jacobian columns
+        in one batch (``FlightDynamicsModel(rotor_newton='speculative')``: the same iterates, fewer calls).
 
     Raises
     ------
@@ -564,8 +587,6 @@ def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule
         A failed trim on the schedule, or a departure (attitude, altitude or speed off the scheduled
         trim by more than :data:`DEPARTURE`, or the rotor solve failing) with the time and the state.
     """
-    from tiltrotor.dynamics.solve import rk4_step
-
     if to not in ("cruise", "hover"):
         raise InputError(f"transition: the direction must be 'cruise' or 'hover', got {to!r}")
     if method not in METHODS:
@@ -589,10 +610,43 @@ def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule
     total = ramp + settle if duration is None else float(duration)
     if not (np.isfinite(total) and total > 0):
         raise InputError(f"transition: duration must be > 0 s, got {total}")
+    if rotor_tol is not None and not (np.isfinite(rotor_tol) and 0 < rotor_tol < 1e-3):
+        raise InputError(f"transition: rotor_tol must be in (0, 1e-3), got {rotor_tol}")
     every = max(1, int(round(record / step)))
     n = int(np.ceil(total / step))
-    f = lambda t, y: loop.derivatives(t, y)
-    expo = _ExponentialStepper(loop, step) if method == "exponential" else None
+    expo = (_ExponentialStepper(loop, step, order=2 if method == "exponential2" else 1)
+            if method.startswith("exponential") else None)
+    model = sch.model
+    saved = (model.rotor_newton, model.rotor_tol)
+    model.rotor_newton = "speculative"
+    if rotor_tol is not None:
+        model.rotor_tol = float(rotor_tol)
+    try:
+        time, X, U, power = _fly(loop, expo, x, n, step, every, to)
+    finally:
+        model.rotor_newton, model.rotor_tol = saved
+    refs = [sch.at(b)[1] for b in X[:, 12]]
+    sat = (U <= limits["low"] + 1e-12) | (U >= limits["high"] - 1e-12)
+    speed = np.linalg.norm(X[:, 0:3], axis=1)
+    end = {"speed_m_s": float(speed[-1] - v_end),
+           "mast_angle_deg": float(np.degrees(X[-1, 12] - sch.nacelle[-1 if to == "cruise" else 0])),
+           "altitude_m": float(-(X[-1, 11] - X[0, 11])),
+           "max_rate_deg_s": float(np.degrees(np.max(np.abs(X[-1, 3:6]))))}
+    ok = (abs(end["speed_m_s"]) < 0.5 and abs(end["mast_angle_deg"]) < 0.5 and abs(end["altitude_m"]) < 1.0
+          and end["max_rate_deg_s"] < 1.0)
+    return TransitionResult(to, time, X, U, np.array([command(tt) for tt in time]), power, speed, -X[:, 11],
+                            np.array([np.linalg.norm(r[0:3]) for r in refs]), np.array([r[7] for r in refs]),
+                            sat, sch, bool(ok), end, float(step), limits, method)
+
+
+def _fly(loop: TransitionLoop, expo, x, n: int, step: float, every: int, to: str):
+    """(time, states, controls, power) of n steps from x, recorded every ``every`` steps and at the end.
+
+    Raises ConvergenceError on a failed rotor solve or a departure (:func:`_departed`).
+    """
+    from tiltrotor.dynamics.solve import rk4_step
+
+    f = lambda t, y: loop.derivatives(t, y)  # noqa: E731
     rec_t, rec_x, rec_p = [0.0], [x.copy()], [None]
     t = 0.0
     for i in range(n):
@@ -615,20 +669,10 @@ def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule
             rec_t.append(t); rec_x.append(x.copy()); rec_p.append(None)
     time, X = np.array(rec_t), np.array(rec_x)
     U = np.array([loop.controls(xx) for xx in X])
-    power = np.array([float(np.ravel(sch.model.loads(0.0, xx[:12], np.concatenate([uu, [xx[12]]]))["power"])[0])
+    model = loop.schedule.model
+    power = np.array([float(np.ravel(model.loads(0.0, xx[:12], np.concatenate([uu, [xx[12]]]))["power"])[0])
                       if (expo is None or p is None) else p for xx, uu, p in zip(X, U, rec_p)])
-    refs = [sch.at(b)[1] for b in X[:, 12]]
-    sat = (U <= limits["low"] + 1e-12) | (U >= limits["high"] - 1e-12)
-    speed = np.linalg.norm(X[:, 0:3], axis=1)
-    end = {"speed_m_s": float(speed[-1] - v_end),
-           "mast_angle_deg": float(np.degrees(X[-1, 12] - sch.nacelle[-1 if to == "cruise" else 0])),
-           "altitude_m": float(-(X[-1, 11] - X[0, 11])),
-           "max_rate_deg_s": float(np.degrees(np.max(np.abs(X[-1, 3:6]))))}
-    ok = (abs(end["speed_m_s"]) < 0.5 and abs(end["mast_angle_deg"]) < 0.5 and abs(end["altitude_m"]) < 1.0
-          and end["max_rate_deg_s"] < 1.0)
-    return TransitionResult(to, time, X, U, np.array([command(tt) for tt in time]), power, speed, -X[:, 11],
-                            np.array([np.linalg.norm(r[0:3]) for r in refs]), np.array([r[7] for r in refs]),
-                            sat, sch, bool(ok), end, float(step), limits, method)
+    return time, X, U, power
 
 
 def _state_dict(loop, x) -> dict:

@@ -42,6 +42,24 @@ def exponential_euler_matrix(jacobian: np.ndarray, h: float) -> np.ndarray:
     return expm(big)[:n, n:]
 
 
+def exponential_phi_matrices(jacobian: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """(h phi_1(h A), h phi_2(h A)) of the second-order exponential multistep step, each (n, n).
+
+    phi_1(z) = (e^z - 1) / z and phi_2(z) = (e^z - 1 - z) / z^2, from one matrix exponential of
+    h [[A, I, 0], [0, 0, I], [0, 0, 0]], whose first block row is [exp(h A), h phi_1(h A), h^2 phi_2(h A)]
+    (Van Loan, IEEE TAC 23(3), 1978; Hochbruck & Ostermann, Acta Numerica 19 (2010), sec. 2.1): no
+    inverse of A, which may be singular. The first block equals :func:`exponential_euler_matrix` to round-off.
+    """
+    from scipy.linalg import expm
+
+    a = np.asarray(jacobian, float)
+    n = a.shape[0]
+    big = np.zeros((3 * n, 3 * n))
+    big[:n, :n], big[:n, n:2 * n], big[n:2 * n, 2 * n:] = a * h, np.eye(n) * h, np.eye(n) * h
+    e = expm(big)
+    return e[:n, n:2 * n], e[:n, 2 * n:] / h
+
+
 def exponential_euler_step(f: Callable, t: float, y: np.ndarray, h: float, phi_h: np.ndarray) -> np.ndarray:
     """One exponential Euler step y + h phi_1(h A) f(t, y) with a frozen Jacobian A (:func:`exponential_euler_matrix`).
 

@@ -109,7 +109,7 @@ from tiltrotor.flight import rigid_body as rb
 from tiltrotor.flight.frames import gravity_to_body
 from tiltrotor.flight.rotors import n_rotor_states
 from tiltrotor.flight.vehicle import Vehicle
-from tiltrotor.numerics import newton_batched
+from tiltrotor.numerics import newton_batched, newton_speculative
 from tiltrotor.physics.atmosphere import G0
 from tiltrotor.rotor.inflow import MEAN_INFLOW_APPARENT_MASS, DynamicPittPeters
 
@@ -118,6 +118,11 @@ INFLOW_DYNAMICS = ("quasi-static", "dynamic", "dynamic-pitt-peters")
 
 #: Least residual reduction per chord step of the warm start before Newton takes over (:meth:`FlightDynamicsModel._chord_solve`).
 CHORD_REDUCTION = 0.1
+
+#: Newton iterations of the quasi-static rotor solve: 'sequential' (:func:`~tiltrotor.numerics.newton_batched`,
+#: trial point, then its Jacobian columns) or 'speculative' (:func:`~tiltrotor.numerics.newton_speculative`,
+#: both in one batch: the same iterates to round-off, about half the calls).
+ROTOR_NEWTON = ("sequential", "speculative")
 
 OUTPUT_EXTRA = ("airspeed", "angle_of_attack", "sideslip")
 
@@ -153,6 +158,11 @@ class FlightDynamicsModel:
         (:meth:`_chord_solve`; the same bound ``rotor_tol`` on the residuals,
         so the root to the same tolerance; 1-3 evaluations a call instead of
         about 5; the time simulations' choice, :func:`~tiltrotor.analysis.flight_dynamics.simulate_aircraft`).
+    rotor_newton : {'sequential', 'speculative'}
+        The Newton iteration of the quasi-static rotor solve (:data:`ROTOR_NEWTON`):
+        'speculative' evaluates each trial point with the Jacobian columns about
+        it in one batch (the same iterates to round-off, about half the calls;
+        the transition's exponential methods use it).
     inflow : {'quasi-static', 'dynamic', 'dynamic-pitt-peters'}
         'dynamic' adds each rotor's lambda_0 as a state (uniform lag),
         'dynamic-pitt-peters' lambda_0, lambda_1c, lambda_1s (module docstring).
@@ -187,7 +197,7 @@ class FlightDynamicsModel:
     def __init__(self, vehicle: Vehicle, inertia, *, wind=None, rotor_guess=None, rotor_tol: float = 1e-13,
                  inflow: str = "quasi-static", flap: str = "quasi-static", hub_accelerations: bool = False,
                  acceleration_iterations: int = 3, controls: str | None = None, tail_rotor_flap: str = "all",
-                 stabiliser_bar: str = "auto", warm_start: bool | str = True):
+                 stabiliser_bar: str = "auto", warm_start: bool | str = True, rotor_newton: str = "sequential"):
         if not isinstance(vehicle, Vehicle):
             raise InputError(f"the flight-dynamics model needs a built Vehicle, not {type(vehicle).__name__} "
                              "(tiltrotor.analysis.flight_dynamics.flight_model builds one from an Aircraft)")
@@ -197,6 +207,10 @@ class FlightDynamicsModel:
         self.mass = float(self.vehicle.mass)
         self.wind = np.zeros(3) if wind is None else np.asarray(wind, float).reshape(3)
         self.rotor_tol = float(rotor_tol)
+        if rotor_newton not in ROTOR_NEWTON:
+            raise InputError(f"FlightDynamicsModel: rotor_newton must be one of {', '.join(ROTOR_NEWTON)}, "
+                             f"got {rotor_newton!r}")
+        self.rotor_newton = rotor_newton
         nr = n_rotor_states(self.vehicle.options) * sum(len(m.rotors) for m in self.vehicle.masts)
         self.n_rotor = nr
         if rotor_guess is None:
@@ -415,6 +429,7 @@ class FlightDynamicsModel:
         flap_rates = self._flap_rates(x)
         harmonics = self._inflow_harmonics(x)
         last = {}
+        speculative = self.rotor_newton != "sequential"
 
         def fun(zb):
             batch = np.repeat(full[None], zb.shape[0], 0)
@@ -422,9 +437,13 @@ class FlightDynamicsModel:
             out = self.vehicle.loads(np.repeat(controls, zb.shape[0], 0), batch, v_air[None], mast, roll=x[6],
                                      pitch=x[7], body_rates=rates[None], gravity=False,
                                      body_accelerations=body_accelerations, flap_rates=flap_rates,
-                                     inflow_harmonics=harmonics, airframe=zb.shape[0] == 1)
+                                     inflow_harmonics=harmonics, airframe=speculative or zb.shape[0] == 1)
             if zb.shape[0] == 1:
-                last["z"], last["loads"] = zb[0].copy(), out
+                last["z"], last["loads"], last["row"] = zb[0].copy(), out, None
+            elif speculative:
+                # the speculative Newton may end at the first row of a batch (its trial point, the Jacobian
+                # columns after it): keep the batch, that row taken below
+                last["z"], last["loads"], last["row"] = zb[0].copy(), out, 0
             return self._free_residual(out, free, flap_rates is not None)
 
         names = [self.rotor_names[k] for k in free]
@@ -440,17 +459,20 @@ class FlightDynamicsModel:
             self._warm_guess = (self.rotor_guess.tobytes(), full.copy())
             self._last_solve = (key, (full.copy(), None if loads is None else dict(loads)))
             return full, loads
-        z, res, it, ok = newton_batched(fun, full[free] if start is None else start, caps, self.rotor_tol, 40)
+        newton = newton_batched if self.rotor_newton == "sequential" else newton_speculative
+        z, res, it, ok = newton(fun, full[free] if start is None else start, caps, self.rotor_tol, 40)
         if not ok and warm is not None:
             # the warm start failed (a jump in the state): the cold start of the stored guess
             last.clear()
-            z, res, it, ok = newton_batched(fun, self.rotor_guess[free], caps, self.rotor_tol, 40)
+            z, res, it, ok = newton(fun, self.rotor_guess[free], caps, self.rotor_tol, 40)
         if not ok and not (np.all(np.isfinite(res)) and np.max(np.abs(res)) < 1e3 * self.rotor_tol):
             raise ConvergenceError("quasi-static rotor states", dict(zip(names, map(float, res))),
                                    dict(zip(names, map(float, z))), it)
         full[free] = z
         # Newton's last evaluation is at the solution (same arguments, one row): the loads there, to reuse
         loads = last["loads"] if "z" in last and np.array_equal(last["z"], z) else None
+        if loads is not None and last.get("row") is not None:
+            loads = self.vehicle.loads_row(loads, last["row"])
         if self.warm_start:
             self._warm_guess = (self.rotor_guess.tobytes(), full.copy())
             self._last_solve = (key, (full.copy(), None if loads is None else dict(loads)))
