@@ -11,10 +11,13 @@ wall clock also counts the other processes):
 
 * the schedule (10 trims, linearisations, LQR designs);
 * the flight: simulated / wall (goal >= 50), the same at half the step, and their ratio;
-* the same flight by the exponential Euler method (``method='exponential'``, one derivative call per
-  step, the schedule's closed-loop Jacobians) at 0.2 s and 0.1 s (``--steps``): simulated / wall, its
-  speed-up over the RK4 run at 0.05 s timed in this run, and its largest differences from the RK4
-  run at 0.025 s;
+* a second baseline, the fastest path before the second-order method: exponential Euler at 0.2 s with
+  the flight model's sequential rotor Newton (``rotor_newton='sequential'``);
+* the same flight by the exponential methods (one derivative call per step, the schedule's closed-loop
+  Jacobians; ``--steps METHOD:STEP``, default exponential Euler at 0.2 s and the second-order
+  ``exponential2`` at 0.2 s and at its CLI default 0.4 s), with the speculative rotor Newton:
+  simulated / wall, the speed-up over the RK4 run at 0.05 s and over the second baseline, and the
+  largest differences from the RK4 run at 0.025 s;
 * one closed-loop ``derivatives`` call at states sampled along the trajectory (each far from the
   previous one, so the rotor solve's warm start helps less than in the flight: an upper bound) and
   its share of the flight's time (4 calls per Runge-Kutta step): what remains to gain is in the
@@ -56,7 +59,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="the first 6 s of flight, one repeat")
     ap.add_argument("--repeats", type=int, default=None)
-    ap.add_argument("--steps", type=float, nargs="+", default=[0.2, 0.1], help="exponential-method steps [s]")
+    ap.add_argument("--steps", nargs="+", default=["exponential:0.2", "exponential2:0.2", "exponential2:0.4"],
+                    help="METHOD:STEP runs of the exponential methods (exponential, exponential2) [s]")
     args = ap.parse_args()
     repeats = args.repeats or 1
     duration = 6.0 if args.quick else None
@@ -75,14 +79,22 @@ def main() -> None:
           f"{flown / t_base:7.2f}")
     print(f"  speed-up of the 0.05 s step over the baseline: {t_base / t_run:.2f} x; largest speed difference "
           f"{np.max(np.abs(res.speed - base.speed)):.2e} m/s, altitude {np.max(np.abs(res.altitude - base.altitude)):.2e} m")
-    for h in args.steps:
-        t_exp, c_exp, ex = timed(fly(h, "exponential"), repeats)
+    # the fastest path before the second-order method and the speculative rotor Newton, timed in this run
+    t_old, c_old, _ = timed(lambda: tr.fly_transition(uav, "cruise", schedule=sch, step=0.2, duration=duration,
+                                                      method="exponential", rotor_newton="sequential"), repeats)
+    print(f"  baseline, exponential Euler at 0.2 s, sequential rotor Newton: {t_old:8.2f} s wall (CPU {c_old:.2f} s), "
+          f"simulated / wall = {flown / t_old:7.2f}")
+    for item in args.steps:
+        m, h = item.split(":") if ":" in item else ("exponential", item)
+        h = float(h)
+        t_exp, c_exp, ex = timed(lambda: tr.fly_transition(uav, "cruise", schedule=sch, step=h, duration=duration,
+                                                           method=m, record=h if h > 0.1 else 0.1), repeats)
         idx = np.searchsorted(np.round(base.time, 6), np.round(ex.time, 6))
         at = lambda a: a[idx]  # noqa: E731
-        print(f"  exponential at {h:g} s: {t_exp:8.2f} s wall (CPU {c_exp:.2f} s), simulated / wall = "
+        print(f"  {m} at {h:g} s: {t_exp:8.2f} s wall (CPU {c_exp:.2f} s), simulated / wall = "
               f"{flown / t_exp:7.2f} (CPU {flown / c_exp:.2f}; goal >= {GOAL:g}: "
-              f"{'met' if flown / t_exp >= GOAL else 'NOT met'}); {t_run / t_exp:.2f} x the RK4 at 0.05 s "
-              f"(CPU {c_run / c_exp:.2f} x)")
+              f"{'met' if flown / t_exp >= GOAL else 'NOT met'}); {t_run / t_exp:.2f} x the RK4 at 0.05 s, "
+              f"{t_old / t_exp:.2f} x the baseline (CPU {c_old / c_exp:.2f} x)")
         print(f"    against RK4 at 0.025 s: speed {np.max(np.abs(ex.speed - at(base.speed))):.2e} m/s, pitch "
               f"{np.degrees(np.max(np.abs(ex.states[:, 7] - at(base.states[:, 7])))):.2e} deg, altitude "
               f"{np.max(np.abs(ex.altitude - at(base.altitude))):.2e} m, nacelle "

@@ -160,6 +160,42 @@ def test_chord_warm_start_finds_the_same_root(heli):
     assert np.max(np.abs(np.array(chord) - np.array(cold)) / f_scale) < 1e-9
 
 
+def test_speculative_rotor_newton_finds_the_same_root_in_fewer_calls(heli):
+    """rotor_newton='speculative' (trial point and Jacobian columns in one batch): the derivatives equal the
+    sequential Newton's to 1e-12 of their scale (the same iterates), in fewer vehicle evaluations; the loads
+    of the solution row of a batch are those of a one-row call (Vehicle.loads_row)."""
+    from tiltrotor.flight.vehicle import Vehicle
+
+    m, rng = heli.model, np.random.default_rng(2)
+    scale = np.maximum(np.abs(heli.x0), 1e-2)
+    xs = [heli.x0 + 1e-3 * scale * rng.standard_normal(heli.x0.size) for _ in range(4)]
+    calls = {"n": 0}
+    orig = Vehicle.loads
+
+    def counted(self, *a, **k):
+        calls["n"] += 1
+        return orig(self, *a, **k)
+
+    out = {}
+    try:
+        Vehicle.loads = counted
+        for mode in ("sequential", "speculative"):
+            m.rotor_newton, m.warm_start, calls["n"] = mode, False, 0
+            out[mode] = ([m.derivatives(0.0, x, heli.u0) for x in xs], calls["n"])
+    finally:
+        Vehicle.loads, m.rotor_newton, m.warm_start = orig, "sequential", True
+    f_scale = np.maximum(np.max(np.abs(out["sequential"][0]), axis=0), 1.0)
+    assert np.max(np.abs(np.array(out["speculative"][0]) - np.array(out["sequential"][0])) / f_scale) < 1e-12
+    assert out["speculative"][1] < out["sequential"][1]
+
+
+def test_bad_rotor_newton_is_an_input_error(heli):
+    from tiltrotor.flight.dynamic_model import FlightDynamicsModel
+
+    with pytest.raises(InputError, match="rotor_newton"):
+        FlightDynamicsModel(heli.model.vehicle, heli.model.inertia, rotor_newton="fast")
+
+
 def test_bad_simulation_options(heli):
     with pytest.raises(InputError, match="method"):
         simulate_aircraft(heli, 0.1, method="euler")

@@ -547,7 +547,7 @@ METHODS = ("rk4", "exponential", "exponential2")
 def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule | None = None,
                    acceleration: float = 0.75, settle: float = 8.0, step: float = 0.05, record: float = 0.1,
                    bandwidth: float = 2.0, duration: float | None = None, method: str = "rk4",
-                   rotor_tol: float | None = None) -> TransitionResult:
+                   rotor_tol: float | None = None, rotor_newton: str = "speculative") -> TransitionResult:
     """Fly the transition from the hover trim to the cruise trim of the schedule (or back).
 
     Parameters
@@ -576,8 +576,10 @@ def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule
         or its second-order multistep form (exponential Adams-Bashforth 2, 1 call per step, run at 0.2-0.5 s).
     rotor_tol : float, optional
         Bound on the quasi-static rotor equations during the flight (default the flight model's, 1e-13).
-        Whatever the method, the rotor solve evaluates each Newton trial point with its Jacobian columns
-        in one batch (``FlightDynamicsModel(rotor_newton='speculative')``: the same iterates, fewer calls).
+    rotor_newton : {'speculative', 'sequential'}
+        The flight model's rotor Newton during the flight (:data:`~tiltrotor.flight.dynamic_model.ROTOR_NEWTON`):
+        by default each trial point is evaluated with its Jacobian columns in one batch (the same iterates
+        as 'sequential', the model's default, in fewer calls). The model's own settings are restored after.
 
     Raises
     ------
@@ -612,13 +614,17 @@ def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule
         raise InputError(f"transition: duration must be > 0 s, got {total}")
     if rotor_tol is not None and not (np.isfinite(rotor_tol) and 0 < rotor_tol < 1e-3):
         raise InputError(f"transition: rotor_tol must be in (0, 1e-3), got {rotor_tol}")
+    from tiltrotor.flight.dynamic_model import ROTOR_NEWTON
+
+    if rotor_newton not in ROTOR_NEWTON:
+        raise InputError(f"transition: rotor_newton must be one of {', '.join(ROTOR_NEWTON)}, got {rotor_newton!r}")
     every = max(1, int(round(record / step)))
     n = int(np.ceil(total / step))
     expo = (_ExponentialStepper(loop, step, order=2 if method == "exponential2" else 1)
             if method.startswith("exponential") else None)
     model = sch.model
     saved = (model.rotor_newton, model.rotor_tol)
-    model.rotor_newton = "speculative"
+    model.rotor_newton = rotor_newton
     if rotor_tol is not None:
         model.rotor_tol = float(rotor_tol)
     try:

@@ -21,12 +21,15 @@ _HELP = ("Fly the transition from the hover trim to the cruise trim (--to cruise
          "saturation time and whether the end trim was reached; --out writes transition.png (time histories), "
          "transition_corridor.png (the path over the conversion corridor) and transition.csv. Speeds m/s, "
          "angles deg, power W. Exit code 3 when a trim of the schedule fails, the aircraft departs or does not "
-         "reach the end trim. --integrator exponential (one rotor solve per step, the schedule's closed-loop "
-         "Jacobians; docs/uav-flight.md) runs about 17 times faster at --step 0.2 than the default classical "
-         "Runge-Kutta at 0.05 s. " + MODEL_HELP)
+         "reach the end trim. --integrator exponential (first order) or exponential2 (second order; both one "
+         "rotor solve per step with the schedule's closed-loop Jacobians; docs/uav-flight.md) run 20-60 times "
+         "faster, at their default steps 0.2 s and 0.4 s, than the default classical Runge-Kutta at 0.05 s. "
+         + MODEL_HELP)
 
 #: the default step of each integrator [s] (docs/uav-flight.md, the transition's step convergence)
-DEFAULT_STEP = {"rk4": 0.05, "exponential": 0.2}
+DEFAULT_STEP = {"rk4": 0.05, "exponential": 0.2, "exponential2": 0.4}
+#: the integrators' names in the printout
+INTEGRATOR_NAMES = {"rk4": "RK4", "exponential": "exponential Euler", "exponential2": "exponential Adams-Bashforth 2"}
 #: the largest step accepted [s]
 MAX_STEP = 1.0
 
@@ -39,11 +42,13 @@ MAX_STEP = 1.0
               "with --out the time histories go to transition.csv).")
 @click.option("--out", type=click.Path(file_okay=False, path_type=Path),
               help="Write transition.png, transition_corridor.png, transition.csv and transition.json here.")
-@click.option("--integrator", type=click.Choice(["rk4", "exponential"]), default="rk4", show_default=True,
-              help="Classical Runge-Kutta (4 rotor solves per step) or exponential Euler with the schedule's "
-                   "closed-loop Jacobians (1 per step).")
+@click.option("--integrator", type=click.Choice(["rk4", "exponential", "exponential2"]), default="rk4",
+              show_default=True,
+              help="Classical Runge-Kutta (4 rotor solves per step), exponential Euler with the schedule's "
+                   "closed-loop Jacobians (1 per step) or its second-order multistep form (1 per step).")
 @click.option("--step", type=float, default=None,
-              help="Integration step [s], 0 < S <= 1 (default 0.05 for rk4, 0.2 for exponential).")
+              help="Integration step [s], 0 < S <= 1 (default 0.05 for rk4, 0.2 for exponential, 0.4 for "
+                   "exponential2).")
 @set_option
 def transition_cmd(model, to, as_json, out, integrator, step, overrides) -> None:
     """`tiltrotor transition` (help text in _HELP)."""
@@ -78,7 +83,7 @@ def transition_cmd(model, to, as_json, out, integrator, step, overrides) -> None
     else:
         s = summary
         click.echo(f"transition of {aircraft.name} to {to}: {s['duration_s']:.1f} s flown "
-                   f"({'RK4' if integrator == 'rk4' else 'exponential Euler'}, step {s['step_s']:g} s)")
+                   f"({INTEGRATOR_NAMES[integrator]}, step {s['step_s']:g} s)")
         click.echo(f"  final speed {s['final_speed_m_s']:.2f} m/s, mast angle {s['final_mast_angle_deg']:.1f} deg")
         click.echo(f"  largest altitude deviation {s['max_altitude_deviation_m']:.2f} m, largest pitch "
                    f"{s['max_pitch_deg']:.1f} deg, largest power {s['max_power_W']:.0f} W")
