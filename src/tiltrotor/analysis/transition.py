@@ -510,6 +510,18 @@ class _ExponentialStepper:
             y = rk4_step(f, t + j * dt, y, dt)
         return float(y[0] - beta)
 
+    def _straddles(self, b0: float, b1: float) -> bool:
+        """An inner schedule point between the nacelle angles b0 and b1 [rad] (the step history crosses a kink).
+
+        The scheduled trim, control and gain are linear between the points, so the closed loop's derivatives
+        have a kink in the nacelle angle at each: a two-step formula across it would extrapolate the slope of
+        the other side (measured on the UAV: a 0.12 deg pitch spike at 0.2 s steps where the pitch reference
+        turns at 75 deg). The step after a crossing is an exponential Euler step, the history restarting.
+        """
+        b = self.loop.schedule.nacelle[1:-1]
+        lo, hi = min(b0, b1), max(b0, b1)
+        return bool(np.any((b > lo) & (b <= hi)))
+
     def step(self, t: float, x: np.ndarray) -> np.ndarray:
         loop, h = self.loop, self.h
         f = self._derivatives(t + 0.5 * h, x)
@@ -529,7 +541,7 @@ class _ExponentialStepper:
             return x + phi @ f
         (p1a, p2a), (p1b, p2b) = self.matrix(k, sat), self.matrix(k + 1, sat)
         y = x + ((1.0 - w) * p1a + w * p1b) @ f
-        if self._previous is not None:
+        if self._previous is not None and not self._straddles(self._previous[0][12], x[12]):
             # the second-order term h phi_2 (N_n - N_n-1), N = f - J x the part the Jacobian leaves (rows of the
             # rigid body; the nacelle's increment is exact already): exponential Adams-Bashforth 2
             x0, f0 = self._previous
@@ -605,6 +617,9 @@ def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule
     v_cmd = lambda t: v_start + sign * acceleration * min(max(t, 0.0), ramp)
     command = lambda t: sch.nacelle_for_speed(v_cmd(t))
     loop = TransitionLoop(sch, limits, command, bandwidth=bandwidth)
+    # the stepper's set-up evaluates the loads at both end trims: before the rotor solve's start is set
+    expo = (_ExponentialStepper(loop, step, order=2 if method == "exponential2" else 1)
+            if method.startswith("exponential") else None)
     i0 = 0 if to == "cruise" else -1
     x = np.concatenate([sch.x_trim[i0], [sch.nacelle[i0]]])
     sch.model.rotor_guess = np.asarray(sch.trims[i0].unknowns, float)[4 + 2:].copy()
@@ -620,8 +635,6 @@ def fly_transition(aircraft, to: str = "cruise", *, schedule: TransitionSchedule
         raise InputError(f"transition: rotor_newton must be one of {', '.join(ROTOR_NEWTON)}, got {rotor_newton!r}")
     every = max(1, int(round(record / step)))
     n = int(np.ceil(total / step))
-    expo = (_ExponentialStepper(loop, step, order=2 if method == "exponential2" else 1)
-            if method.startswith("exponential") else None)
     model = sch.model
     saved = (model.rotor_newton, model.rotor_tol)
     model.rotor_newton = rotor_newton

@@ -296,6 +296,52 @@ def rotor_batch(mr: MountedRotor, wind: np.ndarray, controls: np.ndarray, states
     return out
 
 
+def single_rotor_masts_alike(masts) -> bool:
+    """Two or more masts of one rotor each, all of one geometry (at most the sense differs): one batch serves all."""
+    return (len(masts) > 1 and all(len(m.rotors) == 1 for m in masts)
+            and all(_same_geometry(masts[0].rotors[0], m.rotors[0]) for m in masts[1:]))
+
+
+def alike_masts_loads(masts, mast_angle: float, v_body: np.ndarray, controls: list, states: list, cg,
+                      density: float, speed_of_sound: float, options: RotorModelOptions,
+                      body_rates: np.ndarray | None = None, body_accelerations: np.ndarray | None = None,
+                      flap_rates: list | None = None, inflow_harmonics: list | None = None) -> list:
+    """:func:`mast_loads` of each of several masts that :func:`single_rotor_masts_alike` accepts, in one rotor batch.
+
+    The masts' rows are stacked into one :func:`rotor_batch` call, the sense of
+    rotation per row (as for a coaxial pair of one geometry): a row's result
+    does not depend on the other rows, so each mast's loads are those of its
+    own call to round-off, at the per-call cost of one rotor (e.g. the two
+    wingtip proprotors of a tiltrotor). ``controls``, ``states``, ``flap_rates``,
+    ``inflow_harmonics``: per mast, each a list of its one rotor's array.
+
+    Returns
+    -------
+    list of tuple
+        Per mast, :func:`mast_loads`'s (force, moment, residuals, results).
+    """
+    b = v_body.shape[0]
+    ins = [_hub_inputs(m, mast_angle, v_body, cg, body_rates, body_accelerations) for m in masts]
+    cat = lambda parts: np.concatenate([p[0] for p in parts])  # noqa: E731
+    wind, ctrl, st = np.concatenate([w[0] for _, w, _ in ins]), cat(controls), cat(states)
+    signs = np.repeat([float(m.rotors[0].rotor.direction) for m in masts], b)
+    mr = masts[0].rotors[0]
+    if ins[0][2] is NO_MOTION and flap_rates is None and inflow_harmonics is None:
+        both = _rotor_batch_distinct(mr, wind, ctrl, st, density, speed_of_sound, options, signs)
+    else:
+        hub = NO_MOTION
+        if ins[0][2] is not NO_MOTION:
+            hubs = [h for _, _, h in ins]
+            hub = HubMotion(*(tuple(np.concatenate([np.broadcast_to(getattr(h, name)[j], (b,)) for h in hubs])
+                                    for j in range(2)) for name in ("rate", "acceleration")),
+                            axial_rate=np.concatenate([np.broadcast_to(h.axial_rate, (b,)) for h in hubs]))
+        both = rotor_batch(mr, wind, ctrl, st, density, speed_of_sound, options, direction=signs, hub_motion=hub,
+                           flap_rates=None if flap_rates is None else cat(flap_rates),
+                           inflow_harmonics=None if inflow_harmonics is None else cat(inflow_harmonics))
+    return [_mast_sums(m, mast_angle, t, cg, v_body, [{k: v[i * b:(i + 1) * b] for k, v in both.items()}])
+            for i, (m, (t, _, _)) in enumerate(zip(masts, ins))]
+
+
 def inflow_harmonics_static(options: RotorModelOptions, mu_x, mu_y, lambda_0, mu_z):
     """(lambda_1c, lambda_1s) of the static linear distribution of ``options.inflow``, own azimuth [-].
 
@@ -420,21 +466,7 @@ def mast_loads(mast: Mast, mast_angle: float, v_body: np.ndarray, controls: list
     results : list of dict
         :func:`rotor_batch` output per rotor.
     """
-    t = mast.frame(mast_angle)                 # (3, 3), or (B, 3, 3) for a mast angle per row
-    to_hub = (lambda v: v @ t) if t.ndim == 2 else (lambda v: (v[:, None, :] @ t)[:, 0])   # same bits
-    force = np.zeros_like(v_body)
-    moment = np.zeros_like(v_body)
-    res, out = [], []
-    if body_rates is None and body_accelerations is None:
-        winds = [to_hub(v_body)] * len(mast.rotors)                  # rows: T^T v
-        hub = NO_MOTION
-    else:
-        rates = np.zeros_like(v_body) if body_rates is None else np.asarray(body_rates, float)
-        accel = np.zeros_like(v_body) if body_accelerations is None else np.asarray(body_accelerations, float)
-        winds = [to_hub(v_body - cross(rates, mast.hub_position(i, mast_angle) - cg))
-                 for i in range(len(mast.rotors))]
-        w_hub, a_hub = to_hub(rates), to_hub(accel)
-        hub = HubMotion((w_hub[:, 0], w_hub[:, 1]), (a_hub[:, 0], a_hub[:, 1]), axial_rate=w_hub[:, 2])
+    t, winds, hub = _hub_inputs(mast, mast_angle, v_body, cg, body_rates, body_accelerations)
     if mast.same_geometry:
         b = v_body.shape[0]
         signs = np.repeat([float(m.rotor.direction) for m in mast.rotors], b)
@@ -455,6 +487,27 @@ def mast_loads(mast: Mast, mast_angle: float, v_body: np.ndarray, controls: list
                                hub_motion=hub, flap_rates=None if flap_rates is None else flap_rates[i],
                                inflow_harmonics=None if inflow_harmonics is None else inflow_harmonics[i])
                    for i, mr in enumerate(mast.rotors)]
+    return _mast_sums(mast, mast_angle, t, cg, v_body, batches)
+
+
+def _hub_inputs(mast: Mast, mast_angle, v_body: np.ndarray, cg, body_rates, body_accelerations):
+    """(T_NR->B, the air velocity at each hub in its hub frame (B, 3) per rotor, the hub motion) of a mast."""
+    t = mast.frame(mast_angle)                 # (3, 3), or (B, 3, 3) for a mast angle per row
+    to_hub = (lambda v: v @ t) if t.ndim == 2 else (lambda v: (v[:, None, :] @ t)[:, 0])   # same bits
+    if body_rates is None and body_accelerations is None:
+        return t, [to_hub(v_body)] * len(mast.rotors), NO_MOTION             # rows: T^T v
+    rates = np.zeros_like(v_body) if body_rates is None else np.asarray(body_rates, float)
+    accel = np.zeros_like(v_body) if body_accelerations is None else np.asarray(body_accelerations, float)
+    winds = [to_hub(v_body - cross(rates, mast.hub_position(i, mast_angle) - cg)) for i in range(len(mast.rotors))]
+    w_hub, a_hub = to_hub(rates), to_hub(accel)
+    return t, winds, HubMotion((w_hub[:, 0], w_hub[:, 1]), (a_hub[:, 0], a_hub[:, 1]), axial_rate=w_hub[:, 2])
+
+
+def _mast_sums(mast: Mast, mast_angle, t: np.ndarray, cg, v_body: np.ndarray, batches: list):
+    """(force, moment, residuals, results) of a mast from its rotors' :func:`rotor_batch` results (:func:`mast_loads`)."""
+    force = np.zeros_like(v_body)
+    moment = np.zeros_like(v_body)
+    res, out = [], []
     for i, rb in enumerate(batches):
         f_b, m_b = (rb["force"] @ t.T, rb["moment"] @ t.T) if t.ndim == 2 else \
             ((t @ rb["force"][..., None])[..., 0], (t @ rb["moment"][..., None])[..., 0])

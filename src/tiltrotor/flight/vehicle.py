@@ -29,7 +29,8 @@ import numpy as np
 from tiltrotor.errors import InputError
 from tiltrotor.flight.components import cross, vector3
 from tiltrotor.flight.frames import gravity_to_body, mast_axis, relative_wind_gravity
-from tiltrotor.flight.rotors import Mast, RotorModelOptions, mast_loads, n_rotor_states
+from tiltrotor.flight.rotors import (Mast, RotorModelOptions, alike_masts_loads, mast_loads, n_rotor_states,
+                                    single_rotor_masts_alike)
 from tiltrotor.physics.atmosphere import G0
 
 
@@ -118,6 +119,19 @@ class Vehicle:
         if len(self.masts) == 1:
             return "single"
         raise InputError(f"vehicle {self.name}: unsupported rotor arrangement ({len(self.masts)} masts)")
+
+    @property
+    def masts_alike(self) -> bool:
+        """Masts of one rotor each, all of one geometry (a side-by-side tiltrotor): their rotors in one batch; cached.
+
+        :func:`~tiltrotor.flight.rotors.alike_masts_loads`: the same loads to round-off, about half the
+        rotors' per-call cost for the small batches of a simulation.
+        """
+        hit = self.__dict__.get("_masts_alike")
+        if hit is None:
+            hit = single_rotor_masts_alike(self.masts)
+            self.__dict__["_masts_alike"] = hit
+        return hit
 
     @property
     def control_names(self) -> tuple[str, ...]:
@@ -332,7 +346,8 @@ class Vehicle:
         harm = None if inflow_harmonics is None else _rows(inflow_harmonics, (b, np.shape(inflow_harmonics)[-1]))
         kh = 0
         rotor_res, rotors, wake = [], [], []
-        for mi, m in enumerate(self.masts):
+        per_mast = []                                  # each mast's rotor states, flap rates, inflow harmonics
+        for m in self.masts:
             states, frates, harms = [], [], []
             for _ in m.rotors:
                 states.append(z_rot[:, k:k + ns])
@@ -343,10 +358,18 @@ class Vehicle:
                 if harm is not None:
                     harms.append(harm[:, kh:kh + 2])
                     kh += 2
-            f, mo, res, out = mast_loads(m, mast_angle, v_body, ctrl[mi], states, cg, self.density,
-                                         self.speed_of_sound, self.options, body_rates=rates,
-                                         body_accelerations=accel, flap_rates=frates if rates_f is not None else None,
-                                         inflow_harmonics=harms if harm is not None else None)
+            per_mast.append((states, frates if rates_f is not None else None, harms if harm is not None else None))
+        kw = dict(body_rates=rates, body_accelerations=accel)
+        if self.masts_alike:
+            sums = alike_masts_loads(self.masts, mast_angle, v_body, ctrl, [p[0] for p in per_mast], cg,
+                                     self.density, self.speed_of_sound, self.options,
+                                     flap_rates=None if rates_f is None else [p[1] for p in per_mast],
+                                     inflow_harmonics=None if harm is None else [p[2] for p in per_mast], **kw)
+        else:
+            sums = [mast_loads(m, mast_angle, v_body, ctrl[mi], p[0], cg, self.density, self.speed_of_sound,
+                               self.options, flap_rates=p[1], inflow_harmonics=p[2], **kw)
+                    for mi, (m, p) in enumerate(zip(self.masts, per_mast))]
+        for m, (f, mo, res, out) in zip(self.masts, sums):
             force, moment = force + f, moment + mo
             rotor_res.append(res)
             rotors += out
