@@ -373,6 +373,53 @@ def newton_elementwise(fun: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]
     return x, f, np.abs(f) < tolerance
 
 
+def newton_elementwise_active(fun: Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]], x0, tolerance,
+                              max_iter: int, max_step: float = np.inf):
+    """:func:`newton_elementwise`, evaluating only the elements whose iterate still moves.
+
+    The same iteration and the same results, bit for bit, for an elementwise ``fun`` (the value
+    at an element depends on that element's iterate only): an element whose step leaves its
+    iterate unchanged in floating point (``x - step == x``) is at a fixed point of the
+    iteration, so every later evaluation would return the same residual and the same zero
+    step; it is not evaluated again and keeps its last residual. Every element still iterates
+    until all satisfy ``|f| < tolerance`` (stopping converged elements early would move their
+    answers by up to the tolerance).
+
+    Parameters
+    ----------
+    fun : callable
+        ``fun(x, index) -> (residual, derivative)``: the residual and derivative at the
+        elements ``index`` (integer indices into the flattened ``x0``) with iterates ``x``,
+        1-D arrays of the length of ``index``.
+    x0, tolerance, max_iter, max_step
+        As :func:`newton_elementwise`.
+
+    Returns
+    -------
+    x, residual, converged : ndarray
+        As :func:`newton_elementwise`, with the shape of ``x0``.
+    """
+    x0 = np.asarray(x0, dtype=float)
+    shape = x0.shape
+    x = x0.ravel().copy()
+    tol = np.broadcast_to(np.asarray(tolerance, dtype=float), shape).ravel()
+    f = np.full(x.shape, np.inf)
+    active = np.arange(x.size)
+    for _ in range(max_iter):
+        fa, dfa = fun(x[active], active)
+        f[active] = fa
+        if np.all(np.abs(f) < tol):
+            return x.reshape(shape), f.reshape(shape), np.ones(shape, dtype=bool)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            moved = x[active] - np.clip(fa / dfa, -max_step, max_step)
+        keep = moved != x[active]          # NaN iterates stay active, as in newton_elementwise
+        x[active] = moved
+        active = active[keep]
+        if active.size == 0:               # every element at a fixed point: further steps change nothing
+            break
+    return x.reshape(shape), f.reshape(shape), (np.abs(f) < tol).reshape(shape)
+
+
 def anderson_bjorck_root(fun: Callable[[np.ndarray], np.ndarray], lo, hi, xtol, f_lo, f_hi, max_iter: int = 12):
     """Element-wise bracketed root by regula falsi with the Anderson-Bjorck end scaling, then ITP.
 

@@ -44,7 +44,7 @@ import numpy as np
 
 from tiltrotor.errors import InputError
 
-__all__ = ["SectionForces", "section_forces", "wrap_angle"]
+__all__ = ["SectionFlow", "SectionForces", "section_flow", "section_forces", "section_normal_force", "wrap_angle"]
 
 _TWO_PI = 2.0 * np.pi
 
@@ -132,11 +132,9 @@ def section_forces(u_t, u_p, theta, chord, density, speed_of_sound, airfoil, *, 
     half_rho_c = 0.5 * density * np.asarray(chord, dtype=float)
     if small_angle:
         return _small_angle(u_t, u_p, theta, half_rho_c, speed_of_sound, airfoil, lift_factor, derivatives)
-    u2 = u_t * u_t + u_p * u_p
-    phi = np.arctan2(u_p, u_t)
+    flow = _flow(u_t, u_p, half_rho_c, speed_of_sound)
+    u2, phi, speed, mach, cp, sp = flow.u2, flow.phi, flow.speed, flow.mach, flow.cos_phi, flow.sin_phi
     alpha = wrap_angle(theta - phi)
-    speed = np.sqrt(u2)
-    mach = speed / speed_of_sound
     if derivatives:
         if not hasattr(airfoil, "lift_drag_derivatives"):
             raise InputError(f"airfoil {type(airfoil).__name__} has no lift_drag_derivatives(alpha, mach)")
@@ -145,19 +143,15 @@ def section_forces(u_t, u_p, theta, chord, density, speed_of_sound, airfoil, *, 
     else:
         cl, cd = airfoil.lift_drag(alpha, mach)
     cl = cl * lift_factor
-    q = half_rho_c * u2
+    q = flow.dynamic_pressure
     lift, drag = q * cl, q * cd
-    # cos(phi) = U_T / U, sin(phi) = U_P / U (no trig); U = 0: no load, no direction
-    inv = np.divide(1.0, speed, out=np.zeros(np.shape(speed)), where=speed > 0.0)
-    cp, sp = u_t * inv, u_p * inv
     normal = lift * cp - drag * sp
     inplane = lift * sp + drag * cp
     if not derivatives:
         return SectionForces(lift, drag, normal, inplane, alpha, phi, mach, cl, cd)
     # chain rule through U, phi and M (module docstring); U = 0 has no direction: zero derivatives
     d_lift, d_drag, d_normal, d_inplane = [None] * 3, [None] * 3, [None] * 3, [None] * 3
-    q_a = half_rho_c * u2
-    dl, dd = q_a * cl_a, q_a * cd_a                       # theta: dalpha = 1, dU = dphi = dM = 0
+    dl, dd = q * cl_a, q * cd_a                           # theta: dalpha = 1, dU = dphi = dM = 0
     d_lift[2], d_drag[2] = dl, dd
     d_normal[2], d_inplane[2] = dl * cp - dd * sp, dl * sp + dd * cp
     if derivatives != "theta":
@@ -174,6 +168,106 @@ def section_forces(u_t, u_p, theta, chord, density, speed_of_sound, airfoil, *, 
             d_inplane[k] = dl * sp + dd * cp + normal * dphi
     return SectionForces(lift, drag, normal, inplane, alpha, phi, mach, cl, cd, tuple(d_lift), tuple(d_drag),
                          tuple(d_normal), tuple(d_inplane))
+
+
+@dataclass(frozen=True)
+class SectionFlow:
+    """The flow at blade sections that does not depend on their pitch (module docstring).
+
+    Attributes
+    ----------
+    u_t, u_p : ndarray
+        In-plane and normal velocity [m/s] (broadcast to one shape).
+    u2, speed : ndarray
+        U^2 [m^2/s^2] and U [m/s].
+    phi : ndarray
+        Inflow angle atan2(U_P, U_T) [rad].
+    mach : ndarray
+        U / a [-].
+    cos_phi, sin_phi : ndarray
+        U_T / U and U_P / U (0 where U = 0: no load, no direction).
+    dynamic_pressure : ndarray
+        (1/2) rho c U^2 [N/m] (per unit lift coefficient and span).
+    """
+
+    u_t: np.ndarray
+    u_p: np.ndarray
+    u2: np.ndarray
+    speed: np.ndarray
+    phi: np.ndarray
+    mach: np.ndarray
+    cos_phi: np.ndarray
+    sin_phi: np.ndarray
+    dynamic_pressure: np.ndarray
+
+    def take(self, index) -> "SectionFlow":
+        """The flow at the rows ``index`` of the first axis (a sub-set of flight states)."""
+        return SectionFlow(*(getattr(self, k)[index] for k in self.__dataclass_fields__))
+
+
+def section_flow(u_t, u_p, chord, density, speed_of_sound) -> SectionFlow:
+    """The pitch-independent flow of :func:`section_forces`, for many pitches at the same velocities.
+
+    Parameters
+    ----------
+    u_t, u_p : array_like
+        In-plane and normal velocity of the air relative to the sections [m/s].
+    chord : array_like
+        c [m].
+    density, speed_of_sound : float
+        rho [kg/m^3], a [m/s].
+
+    Returns
+    -------
+    SectionFlow
+        With the broadcast shape of ``u_t``, ``u_p`` and ``chord``.
+    """
+    u_t, u_p = (np.asarray(v, dtype=float) for v in (u_t, u_p))
+    flow = _flow(u_t, u_p, 0.5 * density * np.asarray(chord, dtype=float), speed_of_sound)
+    shape = np.broadcast(u_t, u_p, flow.dynamic_pressure).shape
+    return SectionFlow(*(np.broadcast_to(getattr(flow, k), shape) for k in SectionFlow.__dataclass_fields__))
+
+
+def section_normal_force(flow: SectionFlow, theta, airfoil) -> tuple[np.ndarray, np.ndarray]:
+    """F_n and dF_n/dtheta of :func:`section_forces` at pitch ``theta`` in a prepared ``flow``.
+
+    The same operations as ``section_forces(..., derivatives='theta')`` (lift factor 1), so the
+    same values bit for bit, without re-deriving the flow: what a collective trim evaluates at
+    each iterate.
+
+    Parameters
+    ----------
+    flow : SectionFlow
+        From :func:`section_flow`.
+    theta : array_like
+        Section pitch [rad], broadcast against the flow.
+    airfoil : object
+        With ``lift_drag_derivatives(alpha, mach)``.
+
+    Returns
+    -------
+    normal : ndarray
+        F_n [N/m].
+    d_normal : ndarray
+        dF_n/dtheta [N/m/rad].
+    """
+    if not hasattr(airfoil, "lift_drag_derivatives"):
+        raise InputError(f"airfoil {type(airfoil).__name__} has no lift_drag_derivatives(alpha, mach)")
+    alpha = wrap_angle(np.asarray(theta, dtype=float) - flow.phi)
+    cl, cd, cl_a, cd_a, _, _ = airfoil.lift_drag_derivatives(alpha, flow.mach)
+    q, cp, sp = flow.dynamic_pressure, flow.cos_phi, flow.sin_phi
+    return (q * cl) * cp - (q * cd) * sp, (q * cl_a) * cp - (q * cd_a) * sp
+
+
+def _flow(u_t, u_p, half_rho_c, speed_of_sound) -> SectionFlow:
+    """U^2, U, phi, M, cos and sin of phi and (1/2) rho c U^2 (module docstring)."""
+    u2 = u_t * u_t + u_p * u_p
+    phi = np.arctan2(u_p, u_t)
+    speed = np.sqrt(u2)
+    mach = speed / speed_of_sound
+    # cos(phi) = U_T / U, sin(phi) = U_P / U (no trig); U = 0: no load, no direction
+    inv = np.divide(1.0, speed, out=np.zeros(np.shape(speed)), where=speed > 0.0)
+    return SectionFlow(u_t, u_p, u2, speed, phi, mach, u_t * inv, u_p * inv, half_rho_c * u2)
 
 
 def _small_angle(u_t, u_p, theta, half_rho_c, speed_of_sound, airfoil, lift_factor, derivatives) -> SectionForces:

@@ -11,18 +11,27 @@ model), so U_T = Omega r, U_P = V at every section and
 
 solved by the elementwise Newton of :mod:`tiltrotor.numerics` over the flight speeds, with the exact
 dT/dtheta_0 = N sum_g w_g dF_n/dtheta of the section module (Johnson,
-*Rotorcraft Aeromechanics*, §5.3 for the blade-element thrust).
+*Rotorcraft Aeromechanics*, §5.3 for the blade-element thrust). The flow at the sections
+(U, phi, M, the dynamic pressure) does not depend on the collective and is prepared once; each
+iterate evaluates only the airfoil and the resolution on the normal, and only at the speeds whose
+collective still moves (:func:`tiltrotor.numerics.newton_elementwise_active`: the same iterates,
+bit for bit, as evaluating every speed at every iterate).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from tiltrotor.aero.section import section_forces
+from tiltrotor.aero.section import section_flow, section_normal_force
 from tiltrotor.errors import ConvergenceError
-from tiltrotor.numerics import newton_elementwise
+from tiltrotor.numerics import newton_elementwise_active
 
 __all__ = ["axial_trim_collective"]
+
+#: Section points per block of speeds in the trim's evaluations: temporaries of about 64 kB stay in
+#: the cache and below the allocator's fresh-mapping threshold (arrays of 1000 speeds x 80 points,
+#: mapped afresh at every operation, spent more time in page faults than in arithmetic).
+_BLOCK_POINTS = 8192
 
 
 def axial_trim_collective(speeds, thrust, *, r, weight, chord, twist, blades: int, rotor_speed: float, airfoil,
@@ -71,13 +80,19 @@ def axial_trim_collective(speeds, thrust, *, r, weight, chord, twist, blades: in
     theta0 = np.arctan2(V, 0.75 * rotor_speed * radius) - np.interp(0.75 * radius, r, twist)
     scale = np.maximum(target, 1.0)
 
-    def residual(theta0):
-        sf = section_forces(ut, up, theta0[:, None] + twist, chord, density, speed_of_sound, airfoil,
-                            derivatives="theta")
-        return (blades * np.sum(weight * sf.normal, axis=1) - target,
-                blades * np.sum(weight * sf.d_normal[2], axis=1))   # fully stalled blade: dT/dtheta = 0
+    flow = section_flow(ut, up, chord, density, speed_of_sound)     # the same at every iterate
+    rows = max(1, _BLOCK_POINTS // max(r.size, 1))
 
-    theta0, f, ok = newton_elementwise(residual, theta0, tol * scale, iterations, max_step=0.2)
+    def residual(theta0, index):
+        f, df = np.empty(index.size), np.empty(index.size)
+        for lo in range(0, index.size, rows):
+            k, block = slice(lo, lo + rows), index[lo:lo + rows]
+            normal, d_normal = section_normal_force(flow.take(block), theta0[k, None] + twist, airfoil)
+            f[k] = blades * np.sum(weight * normal, axis=1) - target[block]
+            df[k] = blades * np.sum(weight * d_normal, axis=1)      # fully stalled blade: dT/dtheta = 0
+        return f, df
+
+    theta0, f, ok = newton_elementwise_active(residual, theta0, tol * scale, iterations, max_step=0.2)
     if strict and not np.all(ok):
         raise ConvergenceError("whirl-flutter trim", {"thrust_N": float(np.nanmax(np.abs(f)))},
                                {"collective_rad": theta0.tolist()}, iterations)
