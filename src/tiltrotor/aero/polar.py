@@ -67,13 +67,18 @@ class LinearPolar:
     post_stall_width: float = float(np.radians(8.0))
     drag_divergence_mach: float | None = None
 
-    def _post_stall(self, alpha_e, raw, clipped, beta, mach):
-        """Blend weight w, its alpha and Mach derivatives, and the flat-plate lift and drag (module docstring)."""
+    def _post_stall(self, alpha_e, raw, clipped, beta, mach, mach_derivative=True):
+        """Blend weight w, its alpha and Mach derivatives, and the flat-plate lift and drag (module docstring).
+
+        Without ``mach_derivative`` the Mach derivative of w is None (not computed).
+        """
         cmax, a = self.max_lift_coefficient, self.lift_slope
         e = np.abs(alpha_e) - cmax * beta / a
         ramp = (e > 0.0) & (e < self.post_stall_width)
         w = np.clip(e / self.post_stall_width, 0.0, 1.0)
         w_alpha = np.where(ramp, np.sign(alpha_e) / self.post_stall_width, 0.0)
+        if not mach_derivative:
+            return w, w_alpha, None, np.sin(2.0 * alpha_e), 2.0 * np.sin(alpha_e) ** 2
         if self.prandtl_glauert:
             m = np.minimum(np.abs(mach), MACH_CLIP)
             dbeta = np.where(np.abs(mach) < MACH_CLIP, -np.sign(mach) * m / beta, 0.0)
@@ -192,6 +197,50 @@ class LinearPolar:
             cd = cd + w * cd_fp
         rise, rise_m = self._drag_rise(mach)
         return cl, cd + rise, cl_alpha, cd_alpha, cl_mach, cd_mach + rise_m
+
+    def lift_drag_alpha_derivatives(self, alpha, mach=0.0):
+        """Lift and drag coefficients and their angle-of-attack derivatives only.
+
+        The first four results of :meth:`lift_drag_derivatives`, by the same operations (the
+        same values bit for bit), without the Mach derivatives: what a pitch-only linearisation
+        (a collective trim) needs.
+
+        Parameters
+        ----------
+        alpha : array_like
+            Angle of attack [rad].
+        mach : array_like
+            Section Mach number [-].
+
+        Returns
+        -------
+        cl, cd, cl_alpha, cd_alpha : ndarray
+            Coefficients [-] and derivatives per rad [1/rad], with the broadcast shape of
+            ``alpha`` and ``mach``.
+        """
+        alpha, mach = np.broadcast_arrays(np.asarray(alpha, dtype=float), np.asarray(mach, dtype=float))
+        alpha_e = alpha - self.zero_lift_angle
+        raw = self.lift_slope * alpha_e
+        slope = float(self.lift_slope)
+        beta = np.ones(alpha.shape) if self.stall == "drop" else 1.0
+        if self.prandtl_glauert:
+            m = np.minimum(np.abs(mach), MACH_CLIP)
+            beta = np.sqrt(1.0 - m * m)
+            raw, slope = raw / beta, slope / beta
+        cmax = self.max_lift_coefficient
+        cl = np.clip(raw, -cmax, cmax)
+        cl_alpha = np.where(np.abs(raw) < cmax, slope, 0.0)
+        d0, d1, d2 = self.drag_coefficients
+        cd = d0 + d1 * alpha + d2 * alpha * alpha
+        cd_alpha = d1 + 2.0 * d2 * alpha
+        if self.stall == "drop":
+            w, w_a, _, cl_fp, cd_fp = self._post_stall(alpha_e, raw, cl, beta, mach, mach_derivative=False)
+            cl_alpha = (1.0 - w) * cl_alpha + w * 2.0 * np.cos(2.0 * alpha_e) + w_a * (cl_fp - cl)
+            cl = (1.0 - w) * cl + w * cl_fp
+            cd_alpha = cd_alpha + w * 2.0 * np.sin(2.0 * alpha_e) + w_a * cd_fp
+            cd = cd + w * cd_fp
+        rise, _ = self._drag_rise(mach)
+        return cl, cd + rise, cl_alpha, np.broadcast_to(cd_alpha, cl.shape)
 
     def moment(self, alpha, mach=0.0):
         """Section moment coefficient about the quarter chord [-]: zero here."""

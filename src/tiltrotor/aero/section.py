@@ -242,7 +242,8 @@ def section_normal_force(flow: SectionFlow, theta, airfoil) -> tuple[np.ndarray,
     theta : array_like
         Section pitch [rad], broadcast against the flow.
     airfoil : object
-        With ``lift_drag_derivatives(alpha, mach)``.
+        With ``lift_drag_derivatives(alpha, mach)``, or ``lift_drag_alpha_derivatives(alpha, mach)
+        -> (cl, cd, cl_alpha, cd_alpha)`` (used when present).
 
     Returns
     -------
@@ -251,10 +252,13 @@ def section_normal_force(flow: SectionFlow, theta, airfoil) -> tuple[np.ndarray,
     d_normal : ndarray
         dF_n/dtheta [N/m/rad].
     """
-    if not hasattr(airfoil, "lift_drag_derivatives"):
-        raise InputError(f"airfoil {type(airfoil).__name__} has no lift_drag_derivatives(alpha, mach)")
     alpha = wrap_angle(np.asarray(theta, dtype=float) - flow.phi)
-    cl, cd, cl_a, cd_a, _, _ = airfoil.lift_drag_derivatives(alpha, flow.mach)
+    if hasattr(airfoil, "lift_drag_alpha_derivatives"):         # a pitch-only path (the linear polar)
+        cl, cd, cl_a, cd_a = airfoil.lift_drag_alpha_derivatives(alpha, flow.mach)
+    elif hasattr(airfoil, "lift_drag_derivatives"):
+        cl, cd, cl_a, cd_a, _, _ = airfoil.lift_drag_derivatives(alpha, flow.mach)
+    else:
+        raise InputError(f"airfoil {type(airfoil).__name__} has no lift_drag_derivatives(alpha, mach)")
     q, cp, sp = flow.dynamic_pressure, flow.cos_phi, flow.sin_phi
     return (q * cl) * cp - (q * cd) * sp, (q * cl_a) * cp - (q * cd_a) * sp
 

@@ -44,6 +44,9 @@ from tiltrotor.aeroelastic.trim import axial_trim_collective
 from tiltrotor.errors import InputError
 from tiltrotor.numerics import solve_stacked
 
+#: Section points per block of speeds in the blade-load evaluation (temporaries of about 64 kB).
+_BLOCK_POINTS = 8192
+
 __all__ = ["BladeSet", "Support", "WingAeroStrips", "WhirlFlutterModel", "feedback_matrices", "GAIN_NAMES",
            "READINGS", "READING_TERMS"]
 
@@ -459,8 +462,18 @@ class WhirlFlutterModel:
         thrust e_z (:func:`tiltrotor.aero.section.section_forces`); derivatives
         with respect to U_T, U_P [N s/m^2] and theta [N/m/rad].
         """
+        theta = self.trim_collective(V)[:, None] + self.blades.twist
+        # blocks of speeds: the section module's temporaries stay small (cache, no fresh pages); elementwise,
+        # so the same values as one call
+        rows = max(1, _BLOCK_POINTS // theta.shape[1])
+        parts = [self._section_derivatives_block(V[k:k + rows], theta[k:k + rows]) for k in range(0, V.size, rows)]
+        if len(parts) == 1:
+            return parts[0]
+        return tuple([np.concatenate([q[i][j] for q in parts]) for j in range(2)] for i in range(4))
+
+    def _section_derivatives_block(self, V, theta):
+        """:meth:`_section_derivatives` at the speeds ``V`` with the section pitches ``theta`` (nV, ng)."""
         b = self.blades
-        theta = self.trim_collective(V)[:, None] + b.twist
         ut = np.broadcast_to(b.rotor_speed * b.r, theta.shape)
         up = np.broadcast_to(V[:, None], theta.shape)
         f = section_forces(ut, up, theta, b.chord, self.density, self.speed_of_sound, b.airfoil, derivatives=True)
@@ -516,9 +529,24 @@ class WhirlFlutterModel:
         return self._blade_aero_cache
 
     def _blade_aero(self, V):
-        """Aerodynamic damping, stiffness (nV, n, n) and control (nV, n, 2) of the blades."""
+        """Aerodynamic damping, stiffness (nV, n, n) and control (nV, n, 2) of the blades.
+
+        Assembled in blocks of speeds (:meth:`_blade_aero_block`): every row of the result depends
+        on its own speed only, and the blocks keep the temporaries small.
+        """
+        theta = self.trim_collective(V)[:, None] + self.blades.twist
+        rows = max(1, _BLOCK_POINTS // theta.shape[1])
+        if V.size <= rows:
+            return self._blade_aero_block(V, theta)
+        C, K, D = np.empty((V.size, self.n, self.n)), np.empty((V.size, self.n, self.n)), np.empty((V.size, self.n, 2))
+        for k in range(0, V.size, rows):
+            C[k:k + rows], K[k:k + rows], D[k:k + rows] = self._blade_aero_block(V[k:k + rows], theta[k:k + rows])
+        return C, K, D
+
+    def _blade_aero_block(self, V, theta):
+        """:meth:`_blade_aero` at the speeds ``V`` with the section pitches at trim ``theta`` (nV, ng)."""
         p = self._blade_aero_parts()
-        p0, dut, dup, dth = self._section_derivatives(V)
+        p0, dut, dup, dth = self._section_derivatives_block(V, theta)
         Vg = V[:, None]
 
         def combine(terms):

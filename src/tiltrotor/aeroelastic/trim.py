@@ -85,9 +85,11 @@ def axial_trim_collective(speeds, thrust, *, r, weight, chord, twist, blades: in
 
     def residual(theta0, index):
         f, df = np.empty(index.size), np.empty(index.size)
+        every = index.size == V.size                                # all speeds: blocks are views
         for lo in range(0, index.size, rows):
             k, block = slice(lo, lo + rows), index[lo:lo + rows]
-            normal, d_normal = section_normal_force(flow.take(block), theta0[k, None] + twist, airfoil)
+            normal, d_normal = section_normal_force(flow.take(k if every else block), theta0[k, None] + twist,
+                                                    airfoil)
             f[k] = blades * np.sum(weight * normal, axis=1) - target[block]
             df[k] = blades * np.sum(weight * d_normal, axis=1)      # fully stalled blade: dT/dtheta = 0
         return f, df
