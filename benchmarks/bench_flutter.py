@@ -18,16 +18,26 @@ once per sweep (:func:`tiltrotor.numerics.solve_stacked`). Uses the real model
 (``nasu-tm88315`` with the 1/8-stiffness wing; ``rotor.rotor.structure.modes=1`` for 12
 states) when available, else a synthetic 18-state system with speed-dependent matrices.
 
-Run: ``/tmp/venv/bin/python benchmarks/bench_flutter.py``
+Each time is reported as wall and process CPU time (best of the repeats of each); the ratios
+are given in both. With ``--before SRC`` the same benchmark first runs on another source tree
+(e.g. the ``src`` folder of a ``git archive`` of the code before a change) in a subprocess of the
+same run, for an A/B comparison.
+
+Run: ``/tmp/venv/bin/python benchmarks/bench_flutter.py [--before /path/to/old/src]``
 """
 
 from __future__ import annotations
 
+import argparse
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import scipy.linalg
 
-from timing import best_time
+from timing import best_times
 
 from tiltrotor.aeroelastic.stability import eigen_stack, eigen_sweep
 
@@ -82,6 +92,17 @@ def _cold(model, V):
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--before", type=Path, default=None, help="another src/ folder, timed first as the baseline")
+    args = ap.parse_args()
+    if args.before is not None:
+        env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(args.before.resolve()), os.environ.get("PYTHONPATH", "")]))
+        print(f"=== before: {args.before}", flush=True)
+        subprocess.run([sys.executable, __file__], env=env, check=True)
+        print("=== after: this tree", flush=True)
+    import tiltrotor
+
+    print(f"tiltrotor from {Path(tiltrotor.__file__).parent}")
     for extra in ((), ("rotor.rotor.structure.modes=1",)):
         run(*_model(extra))
         print()
@@ -92,25 +113,30 @@ def run(model, V, what) -> None:
     m = A.shape[1]
     print(f"model: {what}; {V.size} airspeeds, {m} states")
 
-    t_cold = best_time(lambda: _cold(model, V))
-    t_ours = best_time(lambda: eigen_stack(model.state_matrix(V)))
-    t_track = best_time(lambda: eigen_sweep(model.state_matrix(V), V, list(model.coordinate_names),
-                                        n_dof=len(model.coordinate_names)), repeat=3)
-    t_a = best_time(lambda: np.linalg.eig(A))
-    t_b_eig = best_time(lambda: [scipy.linalg.eig(A[k]) for k in range(V.size)], repeat=2)
-    t_b_full = best_time(lambda: [scipy.linalg.eig(model.state_matrix(V[k:k + 1])[0]) for k in range(V.size)], repeat=2)
+    t_cold = best_times(lambda: _cold(model, V))
+    t_ours = best_times(lambda: eigen_stack(model.state_matrix(V)))
+    t_track = best_times(lambda: eigen_sweep(model.state_matrix(V), V, list(model.coordinate_names),
+                                         n_dof=len(model.coordinate_names)), repeat=3)
+    t_a = best_times(lambda: np.linalg.eig(A))
+    t_b_eig = best_times(lambda: [scipy.linalg.eig(A[k]) for k in range(V.size)], repeat=2)
+    t_b_full = best_times(lambda: [scipy.linalg.eig(model.state_matrix(V[k:k + 1])[0]) for k in range(V.size)],
+                          repeat=2)
 
-    print(f"ours   assembly + batched eig, cold    {t_cold * 1e3:9.2f} ms  (trim solved afresh)")
-    print(f"ours   assembly + batched eig          {t_ours * 1e3:9.2f} ms  (the sweep's trim kept)")
-    print(f"ours   + tracking and labels           {t_track * 1e3:9.2f} ms")
-    print(f"(a)    numpy.linalg.eig alone          {t_a * 1e3:9.2f} ms")
-    print(f"(b)    loop: scipy.linalg.eig only     {t_b_eig * 1e3:9.2f} ms")
-    print(f"(b')   loop: assembly + scipy eig      {t_b_full * 1e3:9.2f} ms")
-    print(f"ratio ours cold / (a)       = {t_cold / t_a:6.2f}   (goal <= 2)")
-    print(f"ratio ours / (a)            = {t_ours / t_a:6.2f}   (goal <= 2)")
-    print(f"ratio (b) / ours            = {t_b_eig / t_ours:6.1f}   (goal >= 30; loop of eig alone)")
-    print(f"ratio (b') / ours           = {t_b_full / t_ours:6.1f}   (loop with per-speed assembly)")
-    print(f"ratio ours+tracking / (a)   = {t_track / t_a:6.2f}")
+    print(f"{'':42s} {'wall':>9s} {'CPU':>9s}")
+    for label, t, note in (("ours   assembly + batched eig, cold", t_cold, "  (trim solved afresh)"),
+                           ("ours   assembly + batched eig", t_ours, "  (the sweep's trim kept)"),
+                           ("ours   + tracking and labels", t_track, ""),
+                           ("(a)    numpy.linalg.eig alone", t_a, ""),
+                           ("(b)    loop: scipy.linalg.eig only", t_b_eig, ""),
+                           ("(b')   loop: assembly + scipy eig", t_b_full, "")):
+        print(f"{label:42s} {t[0] * 1e3:6.2f} ms {t[1] * 1e3:6.2f} ms{note}")
+    print(f"{'ratio':42s} {'wall':>9s} {'CPU':>9s}")
+    for label, num, den, goal in (("ours cold / (a)", t_cold, t_a, "(goal <= 2)"),
+                                  ("ours / (a)", t_ours, t_a, "(goal <= 2)"),
+                                  ("(b) / ours", t_b_eig, t_ours, "(goal >= 30; loop of eig alone)"),
+                                  ("(b') / ours", t_b_full, t_ours, "(loop with per-speed assembly)"),
+                                  ("ours+tracking / (a)", t_track, t_a, "")):
+        print(f"ratio {label:36s} {num[0] / den[0]:9.2f} {num[1] / den[1]:9.2f}   {goal}")
 
 
 if __name__ == "__main__":

@@ -24,3 +24,13 @@ def best_time(fn, repeat: int = 5) -> float:
         fn()
         best = min(best, time.perf_counter() - t0)
     return best
+
+
+def best_times(fn, repeat: int = 5) -> tuple[float, float]:
+    """Shortest wall time and shortest process CPU time [s] of ``repeat`` calls of ``fn()``."""
+    wall = cpu = float("inf")
+    for _ in range(repeat):
+        t0, c0 = time.perf_counter(), time.process_time()
+        fn()
+        wall, cpu = min(wall, time.perf_counter() - t0), min(cpu, time.process_time() - c0)
+    return wall, cpu

@@ -82,7 +82,7 @@ def eigen_stack(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     if not np.all(np.isfinite(A)):
         raise InputError("state matrix has non-finite entries")
     w, v = np.linalg.eig(A)
-    return w.astype(complex), v.astype(complex)
+    return w.astype(complex, copy=False), v.astype(complex, copy=False)   # eig's own arrays: no copy
 
 
 def _state_matrices(A) -> np.ndarray:

@@ -75,8 +75,7 @@ def axial_trim_collective(speeds, thrust, *, r, weight, chord, twist, blades: in
     """
     V = np.atleast_1d(np.asarray(speeds, float))
     target = np.broadcast_to(np.asarray(thrust, float), V.shape)
-    ut = np.broadcast_to(rotor_speed * r, (V.size, r.size))
-    up = np.broadcast_to(V[:, None], ut.shape)
+    ut, up = rotor_speed * r[None, :], V[:, None]       # U_T, U_P of (speed, point): broadcast by the flow
     theta0 = np.arctan2(V, 0.75 * rotor_speed * radius) - np.interp(0.75 * radius, r, twist)
     scale = np.maximum(target, 1.0)
 
