@@ -92,10 +92,12 @@ def test_theodorsen_keeps_the_static_gains(aircraft):
     assert th.n_states > qs.n_states
     for inp in ("gust_w", "elevator", "collective"):
         i = bf.INPUTS.index(inp)
-        for out in ("pitch", "tip_beam", "root_bending"):
-            o = bf.OUTPUTS.index(out)
-            g = [float(-m.C[o] @ np.linalg.solve(m.A, m.B[:, i])) for m in (qs, th)]
-            assert g[1] == pytest.approx(g[0], rel=1e-8, abs=1e-12 * max(1.0, abs(g[0])))
+        outs = [bf.OUTPUTS.index(out) for out in ("pitch", "tip_beam", "root_bending")]
+        g = np.array([[float(-m.C[o] @ np.linalg.solve(m.A, m.B[:, i])) for o in outs] for m in (qs, th)])
+        # a gain that is zero by structure comes out as round-off of the solve (a few 1e-12 with numpy 2.4):
+        # bound it by the input's largest gain, not absolutely
+        scale = max(1.0, float(np.max(np.abs(g[0]))))
+        np.testing.assert_allclose(g[1], g[0], rtol=1e-8, atol=1e-10 * scale)
 
 
 def test_theodorsen_gust_reaches_the_lag_states(aircraft):

@@ -374,11 +374,16 @@ def _optimise_robust(problem, others, max_gain, starts, maxiter, tol) -> GainOpt
                        constraints=cons, bounds=[(-max_gain, max_gain)] * n + [(None, None)],
                        options={"maxiter": maxiter, "ftol": tol})
         iters += int(res.nit)
-        k = res.x[:n]
-        v = float(evaluate(k)[0].min())
+        # SLSQP may stop (iteration limit) outside the gain-norm ball: its last iterate pulled back onto the
+        # ball, and the start itself, are the candidates of this run, the one with the higher worst boundary kept
+        k_end = res.x[:n] * min(1.0, max_gain / max(float(np.linalg.norm(res.x[:n])), 1e-300))
+        cands = [(float(evaluate(kk)[0].min()), kk) for kk in (k_end, np.asarray(k0, float))
+                 if kk @ kk <= max_gain**2 * (1 + 1e-6)]
+        cands = [c for c in cands if np.isfinite(c[0])]
+        v, k = max(cands, key=lambda c: c[0]) if cands else (float("nan"), k_end)
         runs.append({"start": problem.gains(k0), "boundary_speed_m_s": v, "success": bool(res.success),
                      "iterations": int(res.nit)})
-        if k @ k <= max_gain**2 * (1 + 1e-6) and np.isfinite(v) and (best is None or v > best[1]):
+        if cands and (best is None or v > best[1]):
             best = (k, v, res)
     if best is None:
         raise InputError("robust gain optimisation: no start gave a feasible, finite result")
