@@ -4,7 +4,7 @@ Reference arrays: tests/data/speed_reference.npz, written by
 tests/data/make_speed_reference.py with main's code at commit db2e2e3, before the
 speed work of issue 8/9 (vectorised airframe components, precomputed rotor grids,
 warm-started quasi-static rotor solve). Direct evaluations (Vehicle.evaluate and
-Vehicle.loads, no solver) must agree to 1e-12 of each array's scale; the
+Vehicle.loads, no solver) must agree to 1e-12 of each column's scale (floored at 1e-3 of the array's); the
 derivatives of a fresh flight-dynamics model (its quasi-static rotor solve from
 the stored guess, tolerance rotor_tol = 1e-13 on the scaled rotor residuals)
 to 1e-10 of scale, and after a warm start from another state (a different Newton path to
@@ -29,6 +29,9 @@ def close(a, b, rel):
     a, b = np.asarray(a, float), np.asarray(b, float)
     assert a.shape == b.shape
     scale = np.max(np.abs(b), axis=0, keepdims=True) if b.ndim > 1 else np.max(np.abs(b))
+    # a column that is zero by structure holds round-off (1e-18 beside entries of 0.1; it moved with
+    # numpy 2.4): its scale is floored at 1e-3 of the array's
+    scale = np.maximum(scale, 1e-3 * np.max(np.abs(b)))
     err = np.abs(a - b) / np.maximum(scale, 1e-300)
     assert np.all(err <= rel), f"largest difference {np.max(err):.3g} of scale (allowed {rel:g})"
 
