@@ -131,16 +131,18 @@ def test_unknown_integrator_is_an_input_error(uav, schedule):
         tr.fly_transition(uav, "cruise", schedule=schedule, method="euler")
 
 
-@pytest.mark.parametrize("step, tol", [(0.2, {"speed": 0.015, "pitch_deg": 0.2, "altitude": 0.015}),
-                                       (0.4, {"speed": 0.045, "pitch_deg": 0.6, "altitude": 0.045})],
+@pytest.mark.parametrize("step, tol", [(0.2, {"speed": 0.015, "pitch_deg": 0.11, "altitude": 0.013}),
+                                       (0.4, {"speed": 0.045, "pitch_deg": 0.33, "altitude": 0.05})],
                          ids=["0.2s", "0.4s"])
 def test_second_order_exponential_transition_matches_runge_kutta(uav, schedule, reference, step, tol):
     """The full transition by the second-order exponential method (``method='exponential2'``) at 0.2 s and at
     its CLI default 0.4 s against classical Runge-Kutta at 0.025 s, at the exponential run's output times.
 
-    Measured (largest over the time history of speed, pitch, altitude): 0.2 s: 7.4e-3 m/s, 0.122 deg,
-    7.6e-3 m; 0.4 s: 2.9e-2 m/s, 0.41 deg, 3.0e-2 m (the pitch error peaks where the nacelles pass the
-    75 deg schedule point, t = 23.4 s, where the scheduled trim turns fastest). Tolerances 1.5-2 times these.
+    Measured (largest over the time history of speed, pitch, altitude): 0.1 s: 2.7e-3 m/s, 0.021 deg,
+    2.1e-3 m; 0.2 s: 9.4e-3 m/s, 0.072 deg, 8.5e-3 m; 0.4 s: 2.9e-2 m/s, 0.22 deg, 3.4e-2 m (second order:
+    the pitch peaks where the nacelles pass the 75 deg schedule point, t = 23.2 s, where the pitch rate turns
+    from -0.9 to +0.8 deg/s in 0.2 s; without the restart of the history there, 0.12 and 0.41 deg).
+    Tolerances 1.5 times these.
     """
     r = tr.fly_transition(uav, "cruise", schedule=schedule, step=step, method="exponential2", record=step)
     assert r.converged and r.summary()["integrator"] == "exponential2"
@@ -152,16 +154,17 @@ def test_second_order_exponential_transition_matches_runge_kutta(uav, schedule, 
     assert abs(r.summary()["final_speed_m_s"] - reference.summary()["final_speed_m_s"]) < 1e-3
 
 
-def test_second_order_method_beats_exponential_euler_in_speed_and_altitude(uav, schedule, reference):
-    """At the same 0.2 s step the second-order method's speed and altitude errors are a quarter of exponential
-    Euler's or less (measured 7.4e-3 against 2.86e-2 m/s, 7.6e-3 against 2.34e-2 m)."""
+def test_second_order_method_beats_exponential_euler_at_the_same_step(uav, schedule, reference):
+    """At the same 0.2 s step the second-order method's errors are below exponential Euler's: speed 9.4e-3 against
+    2.86e-2 m/s, altitude 8.5e-3 against 2.34e-2 m, pitch 0.072 against 0.107 deg (measured)."""
     runs = {m: tr.fly_transition(uav, "cruise", schedule=schedule, step=0.2, method=m, record=0.2)
             for m in ("exponential", "exponential2")}
     idx = np.searchsorted(np.round(reference.time, 6), np.round(runs["exponential"].time, 6))
-    err = {m: (np.max(np.abs(r.speed - reference.speed[idx])), np.max(np.abs(r.altitude - reference.altitude[idx])))
-           for m, r in runs.items()}
-    assert err["exponential2"][0] < 0.35 * err["exponential"][0]
+    err = {m: (np.max(np.abs(r.speed - reference.speed[idx])), np.max(np.abs(r.altitude - reference.altitude[idx])),
+               np.max(np.abs(r.states[:, 7] - reference.states[idx, 7]))) for m, r in runs.items()}
+    assert err["exponential2"][0] < 0.5 * err["exponential"][0]
     assert err["exponential2"][1] < 0.5 * err["exponential"][1]
+    assert err["exponential2"][2] < 0.8 * err["exponential"][2]
 
 
 def test_transition_leaves_the_flight_models_rotor_solver_as_it_was(uav, schedule):

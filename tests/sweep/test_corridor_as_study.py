@@ -2,10 +2,13 @@
 
 Reference: tiltrotor.performance.corridor.conversion_corridor on the same grid and model, the
 in-memory continuation sweep the corridor command runs; the study must reproduce its trimmed
-flags and powers exactly (the same trims from the same starting points).
+flags exactly and its powers to round-off (the same trims from the same starting points; the worker
+process rounds the last bits differently from the parent with numpy 2.4: 3e-14 relative measured).
 """
 
 import math
+
+import pytest
 
 from tiltrotor.analysis.trim import trim_aircraft
 from tiltrotor.cli import main
@@ -28,7 +31,7 @@ def test_corridor_study_equals_the_in_memory_corridor(tmp_path):
     assert len(again.points) == len(today.points) == 12
     for a, b in zip(again.points, today.points):
         assert (a.mast_angle, a.speed, a.trimmed, a.over_power) == (b.mast_angle, b.speed, b.trimmed, b.over_power)
-        assert a.power == b.power or (math.isnan(a.power) and math.isnan(b.power))
+        assert a.power == pytest.approx(b.power, rel=1e-12) or (math.isnan(a.power) and math.isnan(b.power))
     assert again.summary() == today.summary()
 
 

@@ -40,7 +40,13 @@ at the schedule's trims (:class:`_ExponentialStepper`, built from the linear mod
 already has, no further rotor solves) with the saturated controls taken out of the feedback, and
 interpolates their step matrices h phi_1(h J) linearly in the nacelle angle (cached per point,
 saturation pattern and step); the nacelle servo, a function of the nacelle angle and time only, is
-integrated apart by Runge-Kutta substeps. No printing, no files; SI units, radians.
+integrated apart by Runge-Kutta substeps. ``method='exponential2'`` adds the second-order term of the
+exponential Adams-Bashforth method, h phi_2(h J) (N_n - N_n-1) with N = f - J x (Hochbruck & Ostermann
+2010, sec. 2.5; Cox & Matthews, J. Comput. Phys. 176, 2002, ETD2): still one call per step, second order
+in what J leaves out, its history restarted where the nacelle passes a schedule point (a kink of the
+scheduled trim and gains). During the flight the rotor solve evaluates each Newton trial point with its
+Jacobian columns in one batch (``FlightDynamicsModel(rotor_newton='speculative')``, the same iterates).
+No printing, no files; SI units, radians.
 """
 
 from __future__ import annotations
