@@ -247,8 +247,9 @@ class FlightDynamicsModel:
         self._rotors = [mr for m in self.vehicle.masts for mr in m.rotors]
         self._lower = np.array([i > 0 for m in self.vehicle.masts for i in range(len(m.rotors))])
         nf, n = self._flap.size, 12
-        speeds = {mr.rotor.name: mr.rotor.rotor_speed for mr in self._rotors}
-        self._omega_flap = np.array([speeds[self.rotor_names[k].rsplit(".", 1)[0]] for k in self._flap])
+        index = {mr.rotor.name: i for i, mr in enumerate(self._rotors)}
+        self._flap_rotor = np.array([index[self.rotor_names[k].rsplit(".", 1)[0]] for k in self._flap], int)
+        self._omega_flap = self._flap_omega(0.0)                # the helicopter-mode Omega of each flap state
         self._i_flap = self._i_rate = self._i_lam = self._i_harm = None
         if flap == "dynamic":
             flap_names = tuple(self.rotor_names[k] for k in self._flap)
@@ -412,7 +413,7 @@ class FlightDynamicsModel:
         free = np.flatnonzero(~given)
         if free.size == 0:
             return full, None
-        flap_rates = self._flap_rates(x)
+        flap_rates = self._flap_rates(x, u)
         harmonics = self._inflow_harmonics(x)
         last = {}
 
@@ -512,7 +513,7 @@ class FlightDynamicsModel:
             batch[:, self._flap] = xb[:, self._i_flap]
         if self._i_lam is not None:
             batch[:, self._lam] = xb[:, self._i_lam]
-        flap_rates = None if self._i_rate is None else np.concatenate([self._flap_rates(xi) for xi in xb])
+        flap_rates = None if self._i_rate is None else np.concatenate([self._flap_rates(xi, ui) for xi, ui in zip(xb, ub)])
         harmonics = None if self._i_harm is None else xb[:, self._i_harm]
         out = self.vehicle.loads(controls, batch, v_air, float(ub[0, nc]), roll=xb[:, 6], pitch=xb[:, 7],
                                  body_rates=rates, gravity=False, flap_rates=flap_rates,
@@ -562,12 +563,31 @@ class FlightDynamicsModel:
         """(1, 2 n_rotors) first-harmonic inflow states (lambda_1c, lambda_1s per rotor), or None."""
         return None if self._i_harm is None else np.asarray(x, float)[self._i_harm][None]
 
-    def _flap_rates(self, x):
-        """d/d psi of the flap harmonics (1, n_flap) from their time rates in the state, or None."""
+    def rotor_speeds(self, u) -> np.ndarray:
+        """Omega [rad/s] of every rotor (the order of the rotor states) at the inputs u: the mast angle's.
+
+        A rotor on the model file's rotor-speed schedule (``rotor_speed_airplane``,
+        :meth:`~tiltrotor.flight.vehicle.Vehicle.rotor_speeds`) turns at the speed of the mast-angle input,
+        held exactly (no drive-train dynamics, and no d(Omega)/dt term: the mast angle is an input,
+        without its own dynamics); any other at its ``rotor_speed``.
+        """
+        return np.array(self.vehicle.rotor_speeds(float(np.asarray(u, float)[len(self.vehicle.control_names)])))
+
+    def _flap_omega(self, mast_angle: float) -> np.ndarray:
+        """Omega [rad/s] of each flap-state entry at a mast angle [rad]."""
+        return np.array(self.vehicle.rotor_speeds(float(mast_angle)), float)[self._flap_rotor]
+
+    def _flap_rates(self, x, u):
+        """d/d psi of the flap harmonics (1, n_flap) from their time rates in the state, or None.
+
+        d/d psi = (1/Omega) d/dt with Omega of the mast angle in the inputs u.
+        """
         if self._i_rate is None:
             return None
         rates = np.zeros((1, self._n_flap_all))
-        rates[0, self._flap_pos] = x[self._i_rate] / self._omega_flap
+        omega = self._omega_flap if not self.vehicle.rotor_speed_scheduled else \
+            self._flap_omega(u[len(self.vehicle.control_names)])
+        rates[0, self._flap_pos] = x[self._i_rate] / omega
         return rates
 
     def loads(self, t, x, u, body_accelerations=None) -> dict:
@@ -583,7 +603,7 @@ class FlightDynamicsModel:
         if out is None:
             out = self.vehicle.loads(self._blade_controls(x, u)[None], z[None], v_air[None], float(u[nc]), roll=x[6],
                                  pitch=x[7], body_rates=rates[None], gravity=False, body_accelerations=acc,
-                                 flap_rates=self._flap_rates(x),
+                                 flap_rates=self._flap_rates(x, u),
                                      inflow_harmonics=self._inflow_harmonics(x))
         out["rotor_states"] = z
         return out
@@ -603,7 +623,9 @@ class FlightDynamicsModel:
         parts = [body]
         if self._i_rate is not None:
             # multiblade flap coordinates: d(a)/dt = a_dot, d(a_dot)/dt = Omega^2 a''
-            parts += [x[self._i_rate], self._omega_flap**2 * ld["flap_accel"][0][self._flap_pos]]
+            omega = self._omega_flap if not self.vehicle.rotor_speed_scheduled else \
+                self._flap_omega(u[len(self.vehicle.control_names)])
+            parts += [x[self._i_rate], omega**2 * ld["flap_accel"][0][self._flap_pos]]
         bar = self._bar_derivatives(x, u, ld, body)
         if self.inflow == "quasi-static":
             return np.concatenate(parts + bar)
@@ -614,7 +636,7 @@ class FlightDynamicsModel:
         for k, (mr, out) in enumerate(zip(self._rotors, ld["rotors"])):
             v_t = float(np.hypot(out["mu"][0], out["lam"][0]))
             gap = eq[k] if self._lower[k] else -eq[k]
-            lam_dot[k] = mr.rotor.rotor_speed / MEAN_INFLOW_APPARENT_MASS * 2.0 * v_t * gap
+            lam_dot[k] = float(out["rotor_speed"][0]) / MEAN_INFLOW_APPARENT_MASS * 2.0 * v_t * gap
         if self.inflow == "dynamic":
             return np.concatenate(parts + [lam_dot] + bar)
         harm_dot = np.empty(2 * len(self._rotors))
@@ -632,6 +654,11 @@ class FlightDynamicsModel:
         psi_w = atan2(mu_y, mu_x)), the Pitt-Peters equations evaluated there and
         the harmonic rates turned back to the rotor's own azimuth.
         """
+        omega = float(out["rotor_speed"][0])
+        if omega != pp.rotor_speed:             # a scheduled rotor speed: the time scale M / Omega of its speed
+            from dataclasses import replace
+
+            pp = replace(pp, rotor_speed=omega)
         psi_w = float(np.arctan2(out["mu_y"][0], out["mu_x"][0]))
         c, s = np.cos(psi_w), np.sin(psi_w)
         rot = np.array([[c, s], [-s, c]])                        # own (1c, 1s) -> wind (1c, 1s)
@@ -697,9 +724,10 @@ class FlightDynamicsModel:
         wind, w_hub = self._bar_hub(x, u)
         acc = body[3:6] @ self.vehicle.masts[0].frame(float(u[len(self.vehicle.control_names)])) \
             if self.hub_accelerations else np.zeros(3)
-        induced = float(ld["rotors"][self._bar_index]["lam0"][0]) * r.tip_speed
+        omega = float(self.rotor_speeds(u)[self._bar_index])
+        induced = float(ld["rotors"][self._bar_index]["lam0"][0]) * (omega * r.radius)
         xb = x[self._i_bar]
-        acc_bar = self._bar.accelerations(r.rotor_speed, self.vehicle.density, wind, induced, u[1:3], xb[:2], xb[2:],
+        acc_bar = self._bar.accelerations(omega, self.vehicle.density, wind, induced, u[1:3], xb[:2], xb[2:],
                                           w_hub[:2], acc[:2], r.direction)
         return [xb[2:], acc_bar]
 
@@ -709,8 +737,9 @@ class FlightDynamicsModel:
         r = mr.rotor
         wind, _ = self._bar_hub(x0, u0)
         k = self.vehicle.rotor_state_names.index(f"{r.name}.lambda_0")
-        theta, bar = self._bar.swashplate_for(u0[1:3], r.rotor_speed, self.vehicle.density, wind,
-                                              float(rotor[k]) * r.tip_speed, r.direction)
+        omega = float(self.rotor_speeds(u0)[self._bar_index])
+        theta, bar = self._bar.swashplate_for(u0[1:3], omega, self.vehicle.density, wind,
+                                              float(rotor[k]) * (omega * r.radius), r.direction)
         u0 = u0.copy()
         u0[1:3] = theta
         return np.concatenate([x0, bar, np.zeros(2)]), u0

@@ -79,18 +79,71 @@ class RotorModelOptions:
                              f"got {self.inflow!r}")
 
 
+def scheduled_rotor_speed(hover_speed: float, airplane_speed: float, mast_angle):
+    """Omega [rad/s] of a rotor scheduled linearly in the mast angle between two modes.
+
+    Omega = (1 - f) Omega_0 + f Omega_90 with f = beta_M / (pi/2) clipped to [0, 1]:
+    ``hover_speed`` Omega_0 at mast angle 0 (helicopter mode), ``airplane_speed`` Omega_90 at
+    90 deg (the model file's ``rotor_speed`` and ``rotor_speed_airplane``). ``mast_angle`` [rad]
+    is a float (a float is returned) or an array (B,) (an array). The one formula of the schedule:
+    :func:`tiltrotor.models.build.rotor_speed_schedule` (the trim command's rotor variants) and the
+    flight model (:meth:`MountedRotor.rotor_speed_at`) both call it, so the two agree to the bit.
+    """
+    if np.ndim(mast_angle) == 0:
+        f = min(max(float(mast_angle) / (0.5 * np.pi), 0.0), 1.0)
+    else:
+        f = np.clip(np.asarray(mast_angle, float) / (0.5 * np.pi), 0.0, 1.0)
+    return (1.0 - f) * hover_speed + f * airplane_speed
+
+
 @dataclass(frozen=True)
 class MountedRotor:
-    """A rotor, its flap properties and grid, and its hub distance from the mast pivot [m]."""
+    """A rotor, its flap properties and grid, and its hub distance from the mast pivot [m].
+
+    Attributes
+    ----------
+    rotor : Rotor
+        Its ``rotor_speed`` is the helicopter-mode Omega_0 [rad/s].
+    flap : FlapProperties
+        Of the blade (no rotor-speed dependence: the flap equation takes Omega at each call).
+    grid : BladeGrid
+        Nondimensional azimuth x radius grid (no rotor-speed dependence).
+    distance : float
+        Hub from the mast pivot [m].
+    airplane_speed : float, optional
+        Omega_90 [rad/s] at mast angle 90 deg: the rotor then turns at
+        :func:`scheduled_rotor_speed` of the mast angle (the motor or governor is taken to hold the
+        scheduled speed exactly; no drive-train dynamics). None: ``rotor.rotor_speed`` at every
+        mast angle.
+    """
 
     rotor: Rotor
     flap: FlapProperties
     grid: BladeGrid
     distance: float
+    airplane_speed: float | None = None
 
     @classmethod
-    def make(cls, rotor: Rotor, distance: float, options: RotorModelOptions) -> "MountedRotor":
-        return cls(rotor, flap_properties(rotor), BladeGrid.make(rotor, options.azimuths, options.elements), distance)
+    def make(cls, rotor: Rotor, distance: float, options: RotorModelOptions,
+             airplane_speed: float | None = None) -> "MountedRotor":
+        return cls(rotor, flap_properties(rotor), BladeGrid.make(rotor, options.azimuths, options.elements), distance,
+                   None if airplane_speed is None else float(airplane_speed))
+
+    @property
+    def scheduled(self) -> bool:
+        """The rotor speed follows the mast angle (``airplane_speed`` given)."""
+        return self.airplane_speed is not None
+
+    def rotor_speed_at(self, mast_angle):
+        """Omega [rad/s] at ``mast_angle`` [rad] (float or (B,)), or None when the rotor keeps ``rotor.rotor_speed``."""
+        if self.airplane_speed is None:
+            return None
+        return scheduled_rotor_speed(self.rotor.rotor_speed, self.airplane_speed, mast_angle)
+
+    def speed_at(self, mast_angle):
+        """Omega [rad/s] at ``mast_angle`` [rad]: :meth:`rotor_speed_at`, or the rotor's own speed."""
+        om = self.rotor_speed_at(mast_angle)
+        return self.rotor.rotor_speed if om is None else om
 
 
 @dataclass(frozen=True)
@@ -185,7 +238,7 @@ def n_rotor_states(options: RotorModelOptions) -> int:
 def rotor_batch(mr: MountedRotor, wind: np.ndarray, controls: np.ndarray, states: np.ndarray, density: float,
                 speed_of_sound: float, options: RotorModelOptions, direction=None,
                 hub_motion: HubMotion = NO_MOTION, flap_rates: np.ndarray | None = None,
-                inflow_harmonics: np.ndarray | None = None) -> dict:
+                inflow_harmonics: np.ndarray | None = None, rotor_speed=None) -> dict:
     """Flap residuals, thrust and hub loads of one rotor for a batch.
 
     Parameters
@@ -220,6 +273,15 @@ def rotor_batch(mr: MountedRotor, wind: np.ndarray, controls: np.ndarray, states
         mu_z + lambda_0 + x (lambda_1c cos psi + lambda_1s sin psi). None: the
         harmonics of the static distribution of ``options.inflow``,
         :func:`inflow_harmonics_static` (the one formula both feed).
+    rotor_speed : float or ndarray (B,), optional
+        Omega [rad/s], one for the batch or one per row; default ``mr.rotor.rotor_speed``. Every
+        Omega of the rotor follows it: the tip speed Omega R of the advance ratios, C_T, the
+        section velocities and the first moments; the hub rates over Omega; the flap equation's
+        I Omega^2 and centrifugal (I + e S) Omega^2 against the Omega-free spring k, i.e. the
+        rotating flap frequency nu^2 = 1 + e S/I + k/(I Omega^2) of a hingeless or spring blade
+        (:class:`~tiltrotor.rotor.flap_equation.FlapEquation`); the power Q Omega. ``states``,
+        ``flap_rates`` and the results stay nondimensional in Omega of the row (lambda_0 over
+        Omega R, d/d psi = (1/Omega) d/dt).
 
     Returns
     -------
@@ -233,10 +295,18 @@ def rotor_batch(mr: MountedRotor, wind: np.ndarray, controls: np.ndarray, states
         (B, 2) the aerodynamic thrust loading's first moments (C_1c, C_1s) =
         N_b <int F_z r (cos psi, sin psi) dr> / (rho A (Omega R)^2 R), own azimuth
         (the forcing of :class:`~tiltrotor.rotor.inflow.DynamicPittPeters`; C_1c > 0
-        is more thrust over psi = 0); ``mu_x``, ``mu_y`` (B,).
+        is more thrust over psi = 0); ``mu_x``, ``mu_y`` (B,); ``rotor_speed`` (B,) Omega [rad/s].
     """
     r, fp, g = mr.rotor, mr.flap, mr.grid
-    vt = r.tip_speed
+    b3 = (slice(None), None, None)
+    if rotor_speed is None:
+        om = om_grid = r.rotor_speed
+        vt = r.tip_speed
+    else:
+        om = np.asarray(rotor_speed, float)
+        om = float(om) if om.ndim == 0 else np.broadcast_to(om, wind.shape[:1])
+        vt = om * r.radius
+        om_grid = om if np.ndim(om) == 0 else om[b3]
     sign = float(r.direction) if direction is None else np.asarray(direction, float)
     mu_x, mu_y, mu_z = wind[:, 0] / vt, sign * wind[:, 1] / vt, -wind[:, 2] / vt
     mu = np.hypot(mu_x, mu_y)
@@ -253,7 +323,6 @@ def rotor_batch(mr: MountedRotor, wind: np.ndarray, controls: np.ndarray, states
     else:
         harm = np.asarray(inflow_harmonics, float)
         l1c, l1s = harm[:, 0], harm[:, 1]
-    b3 = (slice(None), None, None)
     pc = psi[None, :, None]
     cos_pc, sin_pc = harmonic_trig(pc, 1)
     inflow = mu_z[b3] + lam0[b3] + g.x * (l1c[b3] * cos_pc + l1s[b3] * sin_pc)
@@ -264,11 +333,11 @@ def rotor_batch(mr: MountedRotor, wind: np.ndarray, controls: np.ndarray, states
     else:
         weight = 1.0
     hub = hub_motion.mirrored(sign)
-    rates = tuple(np.asarray(w, float)[..., None, None] for w in hub.rate_ratios(r.rotor_speed))
+    rates = tuple(np.asarray(w, float)[..., None, None] for w in hub.rate_ratios(om))
     loads = section_loads(r, g.x, psi[:, None], pitch, beta[..., None], d1[..., None], inflow,
                           mu_x[b3], mu_y[b3], rates, density=density, speed_of_sound=speed_of_sound,
-                          lift_weight=weight)
-    eq = FlapEquation(r, fp)
+                          lift_weight=weight, tip_speed=None if rotor_speed is None else om_grid * r.radius)
+    eq = FlapEquation(r, fp) if rotor_speed is None else FlapEquation(r, fp, om)
     m_aero = eq.aerodynamic_moment(loads.normal, g.x, g.dx)
     flap = harmonic_projection(eq.residual(psi, beta, d2, m_aero, hub) / eq.scale, psi, options.harmonics)
     accel = None
@@ -288,7 +357,8 @@ def rotor_batch(mr: MountedRotor, wind: np.ndarray, controls: np.ndarray, states
     first = r.blades * first
     first = first / (density * r.disk_area * vt * vt * r.radius)
     out = {"flap": flap, "ct": ct, "lam0": lam0, "lam": lam, "mu": mu, "mu_z": mu_z, "force": force,
-           "moment": hub_moment, "power": torque * r.rotor_speed, "thrust": thrust, "torque": torque,
+           "moment": hub_moment, "power": torque * om, "thrust": thrust, "torque": torque,
+           "rotor_speed": np.broadcast_to(np.asarray(om, float), lam0.shape),
            "mu_x": mu_x, "mu_y": mu_y, "inflow_harmonics": np.stack([l1c, l1s], -1), "first_moments": first,
            "alpha": loads.alpha, "u_t": np.broadcast_to(loads.u_t, loads.alpha.shape)}  # (B, psi, x), for limit checks
     if accel is not None:
@@ -350,14 +420,16 @@ def _same_geometry(a: MountedRotor, b: MountedRotor) -> bool:
     except ValueError:          # airfoil tables holding arrays: compare the objects themselves
         same = a.rotor.airfoil is b.rotor.airfoil and a.flap == b.flap and bool(
             dataclasses.replace(ra, airfoil=b.rotor.airfoil) == b.rotor)
-    return same and np.array_equal(a.grid.x, b.grid.x) and np.array_equal(a.grid.psi, b.grid.psi)
+    return same and a.airplane_speed == b.airplane_speed and np.array_equal(a.grid.x, b.grid.x) \
+        and np.array_equal(a.grid.psi, b.grid.psi)
 
 
 DISTINCT_ROWS_FROM = 64
 """Batches of at least this many steady rotor rows are evaluated once per distinct row (:func:`_rotor_batch_distinct`)."""
 
 
-def _rotor_batch_distinct(mr: MountedRotor, wind, controls, states, density, speed_of_sound, options, direction):
+def _rotor_batch_distinct(mr: MountedRotor, wind, controls, states, density, speed_of_sound, options, direction,
+                          rotor_speed=None):
     """:func:`rotor_batch` of a steady batch (no hub motion), each distinct input row evaluated once.
 
     The forward-difference Jacobian of a trim repeats rows: a column that
@@ -367,15 +439,19 @@ def _rotor_batch_distinct(mr: MountedRotor, wind, controls, states, density, spe
     evaluating the distinct rows and copying gives the same numbers.
     """
     b = wind.shape[0]
+    per_row = np.ndim(rotor_speed) > 0
     if b >= DISTINCT_ROWS_FROM:
-        key = np.column_stack([wind, controls, states, np.broadcast_to(direction, (b,))])
+        cols = [wind, controls, states, np.broadcast_to(direction, (b,))]
+        key = np.column_stack(cols + [np.asarray(rotor_speed, float)] if per_row else cols)
         _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
         if first.size < 0.9 * b:
             inverse = inverse.reshape(-1)
             part = rotor_batch(mr, wind[first], controls[first], states[first], density, speed_of_sound, options,
-                               direction=np.asarray(direction)[first] if np.ndim(direction) else direction)
+                               direction=np.asarray(direction)[first] if np.ndim(direction) else direction,
+                               rotor_speed=np.asarray(rotor_speed)[first] if per_row else rotor_speed)
             return {k: v[inverse] for k, v in part.items()}
-    return rotor_batch(mr, wind, controls, states, density, speed_of_sound, options, direction=direction)
+    return rotor_batch(mr, wind, controls, states, density, speed_of_sound, options, direction=direction,
+                       rotor_speed=rotor_speed)
 
 
 def mast_loads(mast: Mast, mast_angle: float, v_body: np.ndarray, controls: list[np.ndarray], states: list[np.ndarray],
@@ -385,6 +461,8 @@ def mast_loads(mast: Mast, mast_angle: float, v_body: np.ndarray, controls: list
     """Body-axes force and moment about the c.g. of the rotors of a mast, and their state residuals.
 
     Forces F_B = T_NR->B F_NR, moments M_B = T_NR->B M_NR + r x F_B (seed eqs. 105-108).
+    A rotor with a speed schedule (:attr:`MountedRotor.airplane_speed`) turns at Omega of the mast
+    angle of each row (:meth:`MountedRotor.rotor_speed_at`, passed to :func:`rotor_batch`).
 
     Parameters
     ----------
@@ -435,25 +513,32 @@ def mast_loads(mast: Mast, mast_angle: float, v_body: np.ndarray, controls: list
                  for i in range(len(mast.rotors))]
         w_hub, a_hub = to_hub(rates), to_hub(accel)
         hub = HubMotion((w_hub[:, 0], w_hub[:, 1]), (a_hub[:, 0], a_hub[:, 1]), axial_rate=w_hub[:, 2])
+    speeds = [mr.rotor_speed_at(mast_angle) for mr in mast.rotors]     # None: the rotor's own speed
     if mast.same_geometry:
         b = v_body.shape[0]
+        om = speeds[0]
+        if np.ndim(om) > 0:
+            om = np.concatenate([np.broadcast_to(om, (b,))] * 2)
         signs = np.repeat([float(m.rotor.direction) for m in mast.rotors], b)
         if hub is not NO_MOTION:
             hub = HubMotion(*(tuple(np.concatenate([c, c]) for c in pair) for pair in (hub.rate, hub.acceleration)),
                             axial_rate=np.concatenate([hub.axial_rate, hub.axial_rate]))
         if hub is NO_MOTION and flap_rates is None and inflow_harmonics is None:
             both = _rotor_batch_distinct(mast.rotors[0], np.concatenate(winds), np.concatenate(controls),
-                                         np.concatenate(states), density, speed_of_sound, options, signs)
+                                         np.concatenate(states), density, speed_of_sound, options, signs,
+                                         rotor_speed=om)
         else:
             both = rotor_batch(mast.rotors[0], np.concatenate(winds), np.concatenate(controls),
                                np.concatenate(states), density, speed_of_sound, options, direction=signs,
                                hub_motion=hub, flap_rates=None if flap_rates is None else np.concatenate(flap_rates),
-                               inflow_harmonics=None if inflow_harmonics is None else np.concatenate(inflow_harmonics))
+                               inflow_harmonics=None if inflow_harmonics is None else np.concatenate(inflow_harmonics),
+                               rotor_speed=om)
         batches = [{k: v[:b] for k, v in both.items()}, {k: v[b:] for k, v in both.items()}]
     else:
         batches = [rotor_batch(mr, winds[i], controls[i], states[i], density, speed_of_sound, options,
                                hub_motion=hub, flap_rates=None if flap_rates is None else flap_rates[i],
-                               inflow_harmonics=None if inflow_harmonics is None else inflow_harmonics[i])
+                               inflow_harmonics=None if inflow_harmonics is None else inflow_harmonics[i],
+                               rotor_speed=speeds[i])
                    for i, mr in enumerate(mast.rotors)]
     for i, rb in enumerate(batches):
         f_b, m_b = (rb["force"] @ t.T, rb["moment"] @ t.T) if t.ndim == 2 else \

@@ -104,7 +104,7 @@ def initial_guess(vehicle: Vehicle, speed: float, mast_angle: float, climb_angle
     nc = len(vehicle.control_names)
     rotors = [mr for m in vehicle.masts if not m.is_tail_rotor for mr in m.rotors]
     r0 = rotors[0].rotor
-    rho, vt = vehicle.density, r0.tip_speed
+    rho, vt = vehicle.density, rotors[0].speed_at(mast_angle) * r0.radius     # scheduled Omega R (or the rotor's)
     s = np.sin(mast_angle)
     w = vehicle.weight
     thrust_each = max(w * (1.0 - s) + 0.05 * w * s, 0.02 * w) / len(rotors)
@@ -382,7 +382,7 @@ def _result(vehicle, z, res, res_names, iterations, speed, mast_angle, climb_ang
             "thrust_N": float(rb["thrust"][row]), "torque_Nm": float(rb["torque"][row]), "power_W": float(rb["power"][row]),
             "inflow_ratio": float(rb["lam"][row]), "induced_inflow_ratio": float(rb["lam0"][row]),
             "advance_ratio": float(rb["mu"][row]), "axial_ratio": float(rb["mu_z"][row]),
-            "thrust_coefficient": float(rb["ct"][row]), "rotor_speed_rad_s": float(mr.rotor.rotor_speed),
+            "thrust_coefficient": float(rb["ct"][row]), "rotor_speed_rad_s": float(rb["rotor_speed"][row]),
             "flapping_deg": (z[i:i + 1 + 2 * h] / DEG).tolist(),
         }
     vb = ev["v_body"][row]

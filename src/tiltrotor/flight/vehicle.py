@@ -172,6 +172,32 @@ class Vehicle:
     def reference_radius(self) -> float:
         return self.masts[0].rotors[0].rotor.radius
 
+    @property
+    def rotor_speed_scheduled(self) -> bool:
+        """Some rotor's speed follows the mast angle (:attr:`~tiltrotor.flight.rotors.MountedRotor.airplane_speed`)."""
+        return any(mr.scheduled for m in self.masts for mr in m.rotors)
+
+    def rotor_speeds(self, mast_angle) -> list:
+        """Omega [rad/s] of every rotor (masts in order) at ``mast_angle`` [rad]: float, or (B,) for beta_M (B,).
+
+        The scheduled speed of a rotor with ``airplane_speed``
+        (:func:`~tiltrotor.flight.rotors.scheduled_rotor_speed`), else its ``rotor_speed``.
+        """
+        return [mr.speed_at(mast_angle) for m in self.masts for mr in m.rotors]
+
+    def without_rotor_speed_schedule(self) -> "Vehicle":
+        """A copy whose rotors keep their helicopter-mode ``rotor_speed`` at every mast angle (cached); this
+        vehicle when none is scheduled."""
+        if not self.rotor_speed_scheduled:
+            return self
+        hit = self.__dict__.get("_unscheduled")
+        if hit is None:
+            masts = tuple(replace(m, rotors=tuple(replace(mr, airplane_speed=None) for mr in m.rotors))
+                          for m in self.masts)
+            hit = replace(self, masts=masts)
+            self.__dict__["_unscheduled"] = hit
+        return hit
+
     def cg_at(self, mast_angle: float) -> np.ndarray:
         """c.g. from the reference point at mast angle beta_M [m] (linear travel); (B, 3) for beta_M (B,)."""
         return self.cg + self.cg_travel * (np.asarray(mast_angle, float)[..., None] / (0.5 * np.pi))
@@ -351,8 +377,9 @@ class Vehicle:
             rotor_res.append(res)
             rotors += out
             if not m.is_tail_rotor:
-                last = m.rotors[-1].rotor
-                wake.append(2.0 * out[-1]["lam0"] * last.tip_speed)
+                last = m.rotors[-1]
+                om = last.rotor_speed_at(mast_angle)
+                wake.append(2.0 * out[-1]["lam0"] * (last.rotor.tip_speed if om is None else om * last.rotor.radius))
         comp, comp_rows = {}, {}
         axis = mast_axis(mast_angle)
         wake_speed = np.add.reduce(np.asarray(wake), 0) / len(wake) if wake else None     # their mean

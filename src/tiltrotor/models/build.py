@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from tiltrotor.aero.polar import LinearPolar
+from tiltrotor.flight.rotors import scheduled_rotor_speed
 from tiltrotor.models.aircraft import Aircraft, CoaxialPair
 from tiltrotor.models.build_airframe import build_airframe
 from tiltrotor.physics.atmosphere import isa
@@ -151,16 +152,18 @@ def rotor_speed_schedule(aircraft: Aircraft, mast_angle: float) -> dict:
     ``rotor.rotor_speed`` holds at mast angle 0 (helicopter mode) and ``rotor.rotor_speed_airplane``
     at 90 deg; in between Omega is linear in the mast angle (tiltrotors slow their rotors during
     conversion: the XV-15 turns 589 rpm in hover and 517 rpm in cruise, Maisel et al., NASA
-    SP-2000-4517, 2000). Rotors without ``rotor_speed_airplane`` keep their speed.
+    SP-2000-4517, 2000). Rotors without ``rotor_speed_airplane`` keep their speed. The formula is
+    :func:`tiltrotor.flight.rotors.scheduled_rotor_speed`, the one the vehicle's loads use for a rotor
+    mounted with its airplane-mode speed (:func:`tiltrotor.models.build_airframe.build_vehicle`), so the
+    trim command's rebuilt aircraft and the flight model's continuous schedule turn at the same Omega.
     """
     spec = aircraft.spec
     out = {r.name: r.rotor_speed for r in aircraft.rotors}
     if spec is None:
         return out
-    f = min(max(float(mast_angle) / (0.5 * np.pi), 0.0), 1.0)
     for r in spec.rotor:
         if r.rotor_speed_airplane is not None:
-            out[r.name] = (1.0 - f) * r.rotor_speed + f * r.rotor_speed_airplane
+            out[r.name] = scheduled_rotor_speed(r.rotor_speed, r.rotor_speed_airplane, float(mast_angle))
     return out
 
 

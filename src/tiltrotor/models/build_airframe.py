@@ -145,8 +145,22 @@ def wing_parts(w: WingAero) -> tuple[AeroSurface, ...]:
     return tuple(parts)
 
 
+def _airplane_speeds(aircraft) -> dict:
+    """Rotor name -> the model file's ``rotor_speed_airplane`` [rad/s] (rotors that have one; none without a file)."""
+    spec = getattr(aircraft, "spec", None)
+    if spec is None:
+        return {}
+    return {r.name: float(r.rotor_speed_airplane) for r in spec.rotor if r.rotor_speed_airplane is not None}
+
+
 def build_vehicle(aircraft, exclude: tuple = (), options: RotorModelOptions | None = None) -> Vehicle:
     """The trim :class:`~tiltrotor.flight.vehicle.Vehicle` of an Aircraft.
+
+    A rotor with ``rotor_speed_airplane`` in the model file is mounted with that speed at mast angle
+    90 deg (:attr:`~tiltrotor.flight.rotors.MountedRotor.airplane_speed`): the vehicle's loads, and
+    so its trim and the flight model, then turn it at the speed scheduled by the mast angle of each
+    evaluation, the schedule of :func:`tiltrotor.models.build.rotor_speed_schedule`
+    (:meth:`~tiltrotor.flight.vehicle.Vehicle.without_rotor_speed_schedule` holds the hover speed).
 
     Raises
     ------
@@ -160,11 +174,12 @@ def build_vehicle(aircraft, exclude: tuple = (), options: RotorModelOptions | No
         raise InputError(f"model {aircraft.name}: [airframe] has no [[airframe.mast]] carrying the rotors")
     options = options or RotorModelOptions(pitt_peters_constant=af.inflow_kx_factor)
     f_c = aircraft.coaxial.wake_contraction if aircraft.coaxial is not None else 2.0
+    airplane = _airplane_speeds(aircraft)
     masts = []
     for names, pivot, dists, tilt in af.masts:
         if len(names) != len(dists):
             raise InputError(f"model {aircraft.name}: a mast lists {len(names)} rotors but {len(dists)} hub distances")
-        mounted = tuple(MountedRotor.make(aircraft.rotor(n), d, options) for n, d in zip(names, dists))
+        mounted = tuple(MountedRotor.make(aircraft.rotor(n), d, options, airplane.get(n)) for n, d in zip(names, dists))
         masts.append(Mast(mounted, np.array(pivot, float), f_c, shaft_tilt=tilt))
     if af.tail_rotor is not None:
         name, hub, sign, cant = af.tail_rotor

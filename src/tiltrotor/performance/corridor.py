@@ -181,9 +181,11 @@ def power_against_mast_angle(result: CorridorResult, speed: float) -> tuple[np.n
 def trim_at_hover_rotor_speed(aircraft, speed: float, mast_angle: float, climb_angle: float = 0.0, *, initial=None):
     """:func:`~tiltrotor.analysis.trim.trim_aircraft` of the aircraft's own vehicle, without the rotor-speed schedule.
 
-    Every rotor turns at its helicopter-mode ``rotor_speed`` at every mast angle (the flight model's
-    rotor speed, :mod:`tiltrotor.analysis.transition`); a top-level function, for process executors.
+    Every rotor turns at its helicopter-mode ``rotor_speed`` at every mast angle, whatever the model
+    file's ``rotor_speed_airplane`` (:meth:`~tiltrotor.flight.vehicle.Vehicle.without_rotor_speed_schedule`);
+    a top-level function, for process executors.
     """
     from tiltrotor.analysis.trim import trim_aircraft, vehicle_of
 
-    return trim_aircraft(vehicle_of(aircraft), speed, mast_angle, climb_angle, initial=initial)
+    return trim_aircraft(vehicle_of(aircraft).without_rotor_speed_schedule(), speed, mast_angle, climb_angle,
+                         initial=initial)

@@ -86,7 +86,8 @@ class SectionLoads:
 
 
 def section_loads(rotor: Rotor, x, psi, pitch, beta, beta_prime, inflow, mu_x, mu_y, rates=(0.0, 0.0), *,
-                  density: float, speed_of_sound: float, lift_weight=1.0, small_angle: bool = False) -> SectionLoads:
+                  density: float, speed_of_sound: float, lift_weight=1.0, small_angle: bool = False,
+                  tip_speed=None) -> SectionLoads:
     """Blade-element loads of the reference rotor.
 
     Parameters
@@ -114,6 +115,9 @@ def section_loads(rotor: Rotor, x, psi, pitch, beta, beta_prime, inflow, mu_x, m
         tip-loss factor B as :func:`lift_weight` spreads it over the elements.
     small_angle : bool
         Linear textbook forms (verification).
+    tip_speed : float or array_like, optional
+        Omega R [m/s] that scales the velocity ratios, broadcast to (..., n_psi, n_x) (one per
+        batch member for rotors at different speeds); default ``rotor.tip_speed``.
     """
     e = rotor.hinge_offset
     mu_x, mu_y = np.asarray(mu_x, float), np.asarray(mu_y, float)
@@ -122,7 +126,7 @@ def section_loads(rotor: Rotor, x, psi, pitch, beta, beta_prime, inflow, mu_x, m
     u_t = x * (1.0 + w_z) + mu_x * s - mu_y * c
     u_r = mu_x * c + mu_y * s
     u_p = inflow + (x - e) * beta_prime + u_r * beta + x * (rates[0] * s - rates[1] * c)
-    vt = rotor.tip_speed
+    vt = rotor.tip_speed if tip_speed is None else tip_speed
     f = section_forces(u_t * vt, u_p * vt, pitch, rotor.chord(x), density, speed_of_sound, rotor.airfoil,
                        lift_factor=lift_weight, small_angle=small_angle)
     normal = f.normal

@@ -216,19 +216,31 @@ class FlapEquation:
     rotor : Rotor
     flap : FlapProperties
         Default :func:`~tiltrotor.rotor.flapping.flap_properties` of ``rotor``.
+    rotor_speed : float or ndarray (...), optional
+        Omega [rad/s] in place of ``rotor.rotor_speed``: one value, or one per batch member
+        (shape (...,) of the batch, broadcast against the azimuths as (..., 1)). The flap
+        properties (I, S, M, e, k) do not depend on Omega; the centrifugal stiffness
+        (I + e S) Omega^2 and the inertial scale I Omega^2 do, so the nondimensional
+        rotating frequency nu^2 = 1 + e S/I + k/(I Omega^2) follows the speed of each member.
     """
 
     rotor: Rotor
     flap: FlapProperties
+    rotor_speed: float | np.ndarray | None = None
 
     @classmethod
-    def of(cls, rotor: Rotor, flap: FlapProperties | None = None) -> "FlapEquation":
-        return cls(rotor, flap_properties(rotor) if flap is None else flap)
+    def of(cls, rotor: Rotor, flap: FlapProperties | None = None, rotor_speed=None) -> "FlapEquation":
+        return cls(rotor, flap_properties(rotor) if flap is None else flap, rotor_speed)
+
+    @property
+    def omega(self):
+        """Omega [rad/s]: ``rotor.rotor_speed``, or ``rotor_speed`` as (..., 1) against the azimuths."""
+        return self.rotor.rotor_speed if self.rotor_speed is None else _column(self.rotor_speed)
 
     @property
     def scale(self) -> float:
         """I_beta Omega^2 [N m], the unit of the nondimensional flap moments."""
-        return self.flap.inertia * self.rotor.rotor_speed**2
+        return self.flap.inertia * self.omega**2
 
     def aerodynamic_moment(self, normal, x, dx):
         """M_aero = int (r - e) F_z dr over the elements [N m], F_z (..., n_x) [N/m]."""
@@ -237,12 +249,12 @@ class FlapEquation:
 
     def _structural(self, beta):
         """(I + e S) Omega^2 beta + k (beta - beta_p) [N m]."""
-        fp, om2 = self.flap, self.rotor.rotor_speed**2
+        fp, om2 = self.flap, self.omega**2
         return (fp.inertia + fp.hinge * fp.first_moment) * om2 * beta + fp.spring * (beta - fp.precone)
 
     def hub_motion_moment(self, psi, hub: HubMotion = NO_MOTION):
         """Flap moment of the hub motion on the left side [N m]: (I + e S) Omega^2 (angular forcing) + S heave."""
-        fp, om = self.flap, self.rotor.rotor_speed
+        fp, om = self.flap, self.omega
         out = (fp.inertia + fp.hinge * fp.first_moment) * om**2 * hub.angular_forcing(psi, om)
         if np.any(np.asarray(hub.heave) != 0.0):
             out = out + fp.first_moment * _column(hub.heave)
@@ -300,11 +312,12 @@ class FlapEquation:
             :meth:`HubLoads.mirrored` for a clockwise one.
         """
         fp, r = self.flap, self.rotor
-        om2 = r.rotor_speed**2
+        om = self.omega
+        om2 = om**2
         dr, rad = dx * r.radius, x * r.radius
         fz = loads.normal @ dr
         inertial = fp.first_moment * om2 * beta_second + (fp.hinge * fp.mass + fp.first_moment) * om2 * \
-            hub.angular_forcing(psi, r.rotor_speed)
+            hub.angular_forcing(psi, om)
         if np.any(np.asarray(hub.heave) != 0.0):
             inertial = inertial + fp.mass * _column(hub.heave)
         shear = fz - inertial
