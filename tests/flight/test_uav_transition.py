@@ -178,3 +178,34 @@ def test_inertia_moves_with_the_nacelles_as_the_sizing_says(uav):
     d = uav.airframe.nacelles[0][2]
     shift = m * d / uav.airframe.gross_mass           # forward and down, from the nacelle point masses
     np.testing.assert_allclose(uav.airframe.cg_travel, [shift, 0.0, shift], atol=1e-5)
+
+
+def test_schedule_trims_are_the_trim_commands_on_the_rotor_speed_schedule(uav, schedule):
+    """Each schedule trim is ``tiltrotor trim``'s (trim_aircraft: the aircraft rebuilt at the scheduled rotor
+    speed, models.build.scheduled_aircraft) from the same neighbour, to 1e-9 (cross-check; the schedule's
+    vehicle turns its rotors at Omega(mast angle) continuously), and the flight model of the schedule turns the
+    rotors at 572.7 rad/s in hover and 400.9 rad/s (rotor_speed_airplane) in cruise."""
+    from tiltrotor.analysis.trim import trim_aircraft
+    from tiltrotor.models.build import rotor_speed_schedule
+
+    guess = None
+    for beta, v, t in zip(schedule.nacelle, schedule.speed, schedule.trims):
+        ref = trim_aircraft(uav, float(v), float(beta), initial=guess, tol=1e-11)
+        guess = ref.unknowns
+        np.testing.assert_allclose(t.unknowns, ref.unknowns, rtol=1e-9, atol=1e-12)
+        assert t.power_W == pytest.approx(ref.power_W, rel=1e-9)
+        for name, rotor in t.rotors.items():
+            assert rotor["rotor_speed_rad_s"] == pytest.approx(rotor_speed_schedule(uav, float(beta))[name], rel=1e-15)
+    speeds = [schedule.model.rotor_speeds(u) for u in (schedule.u_trim[0], schedule.u_trim[-1])]
+    np.testing.assert_allclose(speeds, [[572.7, 572.7], [400.9, 400.9]], rtol=1e-15)
+
+
+def test_transition_cruise_power_is_the_trim_commands_cruise_power(to_cruise):
+    """The flown transition's cruise power is ``tiltrotor trim tiltrotor-uav --speed 18 --mast-angle-deg 90``'s
+    71.44 W (cross-check, no published number; it was 128.6 W with the rotor at its hover speed): within 1e-3 W,
+    the end state being within 1e-4 m/s of the trim."""
+    from tiltrotor.analysis.trim import trim_aircraft
+
+    cruise = trim_aircraft(load_aircraft("tiltrotor-uav"), 18.0, np.pi / 2)
+    assert cruise.power_W == pytest.approx(71.44, abs=0.01)
+    assert to_cruise.power[-1] == pytest.approx(cruise.power_W, abs=1e-3)

@@ -22,9 +22,13 @@ beta_M:
   schedule's speed at the *current* nacelle angle, so the controller holds the aircraft on the trim of
   the nacelle angle it has.
 
-The rotor speed is the model file's helicopter-mode ``rotor_speed`` throughout (the flight model has no
-rotor-speed input; a ``rotor_speed_airplane`` schedule of the trim command is not applied here). The
-inertia moves with the nacelles (:func:`nacelle_inertia`, parallel-axis theorem on the nacelle point
+The rotor speed follows the model file's schedule: a rotor with ``rotor_speed_airplane`` turns at
+Omega(beta_M), linear from ``rotor_speed`` at 0 deg to ``rotor_speed_airplane`` at 90 deg, continuously
+inside the flight model's loads (:meth:`~tiltrotor.flight.rotors.MountedRotor.rotor_speed_at`, the formula
+of :func:`tiltrotor.models.build.rotor_speed_schedule`), so the schedule's trims are those of
+``tiltrotor trim`` at their speed and mast angle, and its linear models' mast-angle column carries
+d(Omega)/d(beta_M). The motor is taken to hold the scheduled speed exactly (no drive-train or governor
+dynamics, no d(Omega)/dt term). The inertia moves with the nacelles (:func:`nacelle_inertia`, parallel-axis theorem on the nacelle point
 masses of the model file): the designs use the inertia of their point, the simulation that of the
 current nacelle angle, without the d(I)/dt omega term of the moving masses (slow tilt: the UAV's
 inertia changes by under 5 % over the conversion). The c.g. of the loads is the flight model's
@@ -208,6 +212,10 @@ def control_limits(aircraft) -> dict:
 
 def transition_schedule(aircraft, points=DEFAULT_SCHEDULE, maxima=None) -> TransitionSchedule:
     """Trim, linearise and design the LQR at each (nacelle angle [deg], speed [m/s]) point.
+
+    The trims, linear models and flight model are those of the aircraft's vehicle
+    (:func:`tiltrotor.analysis.trim.vehicle_of`), whose rotors fly the model file's rotor-speed schedule
+    when it has one (module docstring).
 
     Raises
     ------

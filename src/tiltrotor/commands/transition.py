@@ -60,13 +60,14 @@ def transition_cmd(model, to, as_json, out, integrator, step, overrides) -> None
     if out is not None:
         import json
 
-        from tiltrotor.performance.corridor import conversion_corridor, trim_at_hover_rotor_speed
+        from tiltrotor.analysis.trim import trim_aircraft
+        from tiltrotor.performance.corridor import conversion_corridor
         from tiltrotor.report.transition_figures import transition_corridor_path, transition_time_histories
         from tiltrotor.sweep import rows_to_csv
 
         out.mkdir(parents=True, exist_ok=True)
         transition_time_histories(res, out / "transition.png")
-        corridor = conversion_corridor(aircraft, trim_at_hover_rotor_speed, mast_angles_deg=CORRIDOR_MAST_ANGLES_DEG,
+        corridor = conversion_corridor(aircraft, trim_aircraft, mast_angles_deg=CORRIDOR_MAST_ANGLES_DEG,
                                        speed_offsets=CORRIDOR_SPEEDS, speed_per_deg=0.0)
         transition_corridor_path(res, corridor, out / "transition_corridor.png")
         th = res.to_dict()["time_history"]

@@ -355,7 +355,8 @@ def rotor_batch(mr: MountedRotor, wind: np.ndarray, controls: np.ndarray, states
     first = np.empty(moment_arm.shape[:-1] + (2,))
     first[..., 0], first[..., 1] = mean_last(moment_arm * cos_psi), mean_last(moment_arm * sin_psi)
     first = r.blades * first
-    first = first / (density * r.disk_area * vt * vt * r.radius)
+    vt_col = vt if np.ndim(vt) == 0 else vt[:, None]
+    first = first / (density * r.disk_area * vt_col * vt_col * r.radius)
     out = {"flap": flap, "ct": ct, "lam0": lam0, "lam": lam, "mu": mu, "mu_z": mu_z, "force": force,
            "moment": hub_moment, "power": torque * om, "thrust": thrust, "torque": torque,
            "rotor_speed": np.broadcast_to(np.asarray(om, float), lam0.shape),

@@ -29,14 +29,15 @@ def sections(aircraft, out):
 
 def _section(aircraft, out) -> str:
     from tiltrotor.analysis.transition import fly_transition
-    from tiltrotor.performance.corridor import conversion_corridor, trim_at_hover_rotor_speed
+    from tiltrotor.analysis.trim import trim_aircraft
+    from tiltrotor.performance.corridor import conversion_corridor
     from tiltrotor.report.html_parts import Finding, img, section, table
     from tiltrotor.report.transition_figures import transition_corridor_path, transition_time_histories
 
     res = fly_transition(aircraft, "cruise", acceleration=REPORT_ACCELERATION, settle=REPORT_SETTLE)
     s = res.summary()
     transition_time_histories(res, out / "transition.png")
-    corridor = conversion_corridor(aircraft, trim_at_hover_rotor_speed, mast_angles_deg=CORRIDOR_MAST_ANGLES_DEG,
+    corridor = conversion_corridor(aircraft, trim_aircraft, mast_angles_deg=CORRIDOR_MAST_ANGLES_DEG,
                                    speed_offsets=CORRIDOR_SPEEDS, speed_per_deg=0.0)
     transition_corridor_path(res, corridor, out / "transition_corridor.png")
     rows = [["duration [s]", s["duration_s"]], ["final speed [m/s]", s["final_speed_m_s"]],
@@ -54,12 +55,12 @@ def _section(aircraft, out) -> str:
             "flown by an LQR on attitude, speed and altitude scheduled over the nacelle angle (trims along the "
             "schedule below, gains interpolated), the nacelle driven by a rate-limited servo "
             f"({np.degrees(res.limits['nacelle_rate']):g} deg/s) and every pilot control saturated at the model's "
-            f"limits; commanded speed ramp {REPORT_ACCELERATION:g} m/s^2, rotor speed of helicopter mode "
-            "throughout (docs/uav-flight.md, section 5).</p>"
+            f"limits; commanded speed ramp {REPORT_ACCELERATION:g} m/s^2, rotor speed on the model file's "
+            "schedule over the nacelle angle (docs/uav-flight.md, section 5).</p>"
             + table(["quantity", "value"], rows)
             + table(["mast angle [deg]", "speed [m/s]", "trim power [W]", "trim pitch [deg]",
                      "fastest closed-loop root [1/s]"], pts, significant=True)
             + img("transition.png", "Time histories: speed, altitude, pitch, nacelle angle, pilot controls, power.")
-            + img("transition_corridor.png", "The flown path over the conversion corridor (trims at the hover "
-                                             "rotor speed) and the schedule."))
+            + img("transition_corridor.png", "The flown path over the conversion corridor (trims on the "
+                                             "rotor-speed schedule) and the schedule."))
     return section(body, findings)
