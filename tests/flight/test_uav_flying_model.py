@@ -35,7 +35,7 @@ def test_listed_and_flies_the_pilot_controls():
 def test_every_annotated_assumption_is_in_the_file():
     names = set(AC.spec.assumptions)
     for key in ("sizing", "inertia", "nacelles", "tails", "control_mixing", "control_surfaces",
-                "cruise_rotor_speed", "cruise_speed", "wing_slipstream", "rotation"):
+                "cruise_rotor_speed", "rotor_speed_held", "cruise_speed", "wing_slipstream", "rotation"):
         assert key in names, key
 
 

@@ -200,12 +200,15 @@ def test_schedule_trims_are_the_trim_commands_on_the_rotor_speed_schedule(uav, s
     np.testing.assert_allclose(speeds, [[572.7, 572.7], [400.9, 400.9]], rtol=1e-15)
 
 
-def test_transition_cruise_power_is_the_trim_commands_cruise_power(to_cruise):
-    """The flown transition's cruise power is ``tiltrotor trim tiltrotor-uav --speed 18 --mast-angle-deg 90``'s
-    71.44 W (cross-check, no published number; it was 128.6 W with the rotor at its hover speed): within 1e-3 W,
-    the end state being within 1e-4 m/s of the trim."""
+def test_transition_cruise_power_is_the_trim_commands_cruise_power(to_cruise, schedule):
+    """The transition's cruise power is ``tiltrotor trim tiltrotor-uav --speed 18 --mast-angle-deg 90``'s
+    71.44 W (cross-check, no published number; it was 128.6 W with the rotor at its hover speed): the flight
+    model's power at the scheduled cruise trim to 1e-9, and the flown end state's within 0.005 W (the loop
+    is still settling 8 s after the ramp: speed 3e-5 m/s and altitude 1e-4 m off the trim, 2e-3 W)."""
     from tiltrotor.analysis.trim import trim_aircraft
 
     cruise = trim_aircraft(load_aircraft("tiltrotor-uav"), 18.0, np.pi / 2)
     assert cruise.power_W == pytest.approx(71.44, abs=0.01)
-    assert to_cruise.power[-1] == pytest.approx(cruise.power_W, abs=1e-3)
+    at_trim = float(np.ravel(schedule.model.loads(0.0, schedule.x_trim[-1], schedule.u_trim[-1])["power"])[0])
+    assert at_trim == pytest.approx(cruise.power_W, rel=1e-9)
+    assert to_cruise.power[-1] == pytest.approx(cruise.power_W, abs=0.005)

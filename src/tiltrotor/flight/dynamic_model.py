@@ -15,6 +15,14 @@ moments of the hub rotation, hub velocity omega x r: the rotor pitch and
 roll damping) and each airframe component through its local velocity
 v - omega x (r_c - r_cg) (tail damping).
 
+Rotor speed: a rotor on the model file's rotor-speed schedule (``rotor_speed_airplane``)
+turns at Omega of the mast-angle input (:meth:`FlightDynamicsModel.rotor_speeds`, the
+vehicle's continuous schedule), held exactly by the motor: no rotor-speed state, no
+d(Omega)/dt (the mast angle is an input without dynamics). Every Omega of the model follows
+it: the blade-element loads and flap equation (:func:`~tiltrotor.flight.rotors.rotor_batch`),
+the time rates of the flap states (d/dt = Omega d/d psi), the inflow lags (time scale
+M / Omega) and the stabiliser bar.
+
 Quasi-static rotors: each rotor's flap harmonics and mean induced inflow
 are solved at every call (Newton on the same flap and momentum equations as
 the trim), i.e. the rotor is assumed to reach its periodic response

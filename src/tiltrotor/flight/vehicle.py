@@ -18,6 +18,13 @@ by nacelle angle into the rotor controls and the control-surface deflections
 (elevator, aileron, rudder) in :meth:`Vehicle.loads`; the trim solves for
 them instead of the rotor controls. ``controls='rotor'`` (default) keeps the
 rotor controls as the inputs.
+
+Rotor speed: a rotor mounted with an airplane-mode speed
+(:attr:`~tiltrotor.flight.rotors.MountedRotor.airplane_speed`, the model file's
+``rotor_speed_airplane``) turns at Omega(beta_M), linear in the mast angle of each
+evaluation (:func:`~tiltrotor.flight.rotors.scheduled_rotor_speed`), held exactly by its
+motor; the trim, the flight model and its linearisation all see that speed. Any other
+rotor turns at its ``rotor_speed``.
 """
 
 from __future__ import annotations
@@ -290,7 +297,7 @@ class Vehicle:
             Air velocity relative to the aircraft at the c.g., body axes [m/s]
             (-(u, v, w) in still air).
         mast_angle : float
-            beta_M [rad].
+            beta_M [rad] (also the rotor speed of scheduled rotors, :meth:`rotor_speeds`).
         roll, pitch : float or ndarray (B,)
             phi, theta [rad], for the weight in body axes.
         body_rates : ndarray (B, 3), optional

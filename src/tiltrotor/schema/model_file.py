@@ -138,8 +138,8 @@ class RotorSpec(_Strict):
     rotor_speed: float = _f(..., "rad/s", "rotational speed", gt=0.0)
     rotor_speed_airplane: float | None = _f(
         None, "rad/s",
-        "rotor speed at mast angle 90 deg (airplane mode); trim schedules Omega linearly in mast angle from "
-        "rotor_speed at 0 deg (default: rotor_speed in every mode)", gt=0.0)
+        "rotor speed at mast angle 90 deg (airplane mode); trim and flight model schedule Omega linearly in mast "
+        "angle from rotor_speed at 0 deg, held exactly (default: rotor_speed in every mode)", gt=0.0)
     rotation: Literal["ccw", "cw"] = _f("ccw", "-", "sense of rotation seen from above in helicopter mode")
     tip_loss: Literal["prandtl", "none"] | float = _f(
         "prandtl", "-",
