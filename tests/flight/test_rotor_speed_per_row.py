@@ -148,3 +148,30 @@ def test_mounted_rotor_schedule_is_the_trim_commands_schedule():
     coax = vehicle_of(load_aircraft("coaxial-tiltrotor"))
     assert not coax.rotor_speed_scheduled and coax.without_rotor_speed_schedule() is coax
     assert coax.masts[0].rotors[0].rotor_speed_at(1.0) is None
+
+
+def test_rows_at_different_mast_angles_turn_at_their_own_scheduled_speed():
+    """A scheduled coaxial pair (one batch for both rotors, the distinct-row path at >= 64 rows): a batch of trim
+    evaluations at 70 rows of 5 mast angles equals each mast angle's rows alone and the rebuilt aircraft
+    (scheduled_aircraft) at that angle (cross-check; round-off, 1e-12 of each column's scale)."""
+    from tiltrotor.analysis.trim import trim_aircraft, vehicle_of
+    from tiltrotor.flight.rotors import DISTINCT_ROWS_FROM
+    from tiltrotor.models.build import scheduled_aircraft
+
+    coax = load_aircraft("coaxial-tiltrotor", [f"rotor.{n}.rotor_speed_airplane=54.14" for n in ("upper", "lower")])
+    veh = vehicle_of(coax)
+    assert veh.rotor_speed_scheduled and veh.masts[0].same_geometry
+    z0 = trim_aircraft(coax, 60.0, 0.6).unknowns
+    angles = np.repeat(np.radians([0.0, 20.0, 34.4, 60.0, 90.0]), 14)
+    assert angles.size >= DISTINCT_ROWS_FROM
+    rng = np.random.default_rng(1)
+    z = np.repeat(z0[None], angles.size, 0)
+    z[::2] += rng.normal(0.0, 1e-3, z[::2].shape)          # half the rows repeat: distinct rows evaluated once
+    together = veh.evaluate(z, 60.0, angles)["residual"]
+    scale = np.max(np.abs(together), axis=0)
+    for beta in np.unique(angles):
+        rows = angles == beta
+        alone = veh.evaluate(z[rows], 60.0, float(beta))["residual"]
+        rebuilt = vehicle_of(scheduled_aircraft(coax, float(beta))).evaluate(z[rows], 60.0, float(beta))["residual"]
+        for ref in (alone, rebuilt):
+            assert np.all(np.abs(together[rows] - ref) <= 1e-12 * scale), np.degrees(beta)
