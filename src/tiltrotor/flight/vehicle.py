@@ -18,6 +18,13 @@ by nacelle angle into the rotor controls and the control-surface deflections
 (elevator, aileron, rudder) in :meth:`Vehicle.loads`; the trim solves for
 them instead of the rotor controls. ``controls='rotor'`` (default) keeps the
 rotor controls as the inputs.
+
+Rotor speed: a rotor mounted with an airplane-mode speed
+(:attr:`~tiltrotor.flight.rotors.MountedRotor.airplane_speed`, the model file's
+``rotor_speed_airplane``) turns at Omega(beta_M), linear in the mast angle of each
+evaluation (:func:`~tiltrotor.flight.rotors.scheduled_rotor_speed`), held exactly by its
+motor; the trim, the flight model and its linearisation all see that speed. Any other
+rotor turns at its ``rotor_speed``.
 """
 
 from __future__ import annotations
@@ -186,6 +193,32 @@ class Vehicle:
     def reference_radius(self) -> float:
         return self.masts[0].rotors[0].rotor.radius
 
+    @property
+    def rotor_speed_scheduled(self) -> bool:
+        """Some rotor's speed follows the mast angle (:attr:`~tiltrotor.flight.rotors.MountedRotor.airplane_speed`)."""
+        return any(mr.scheduled for m in self.masts for mr in m.rotors)
+
+    def rotor_speeds(self, mast_angle) -> list:
+        """Omega [rad/s] of every rotor (masts in order) at ``mast_angle`` [rad]: float, or (B,) for beta_M (B,).
+
+        The scheduled speed of a rotor with ``airplane_speed``
+        (:func:`~tiltrotor.flight.rotors.scheduled_rotor_speed`), else its ``rotor_speed``.
+        """
+        return [mr.speed_at(mast_angle) for m in self.masts for mr in m.rotors]
+
+    def without_rotor_speed_schedule(self) -> "Vehicle":
+        """A copy whose rotors keep their helicopter-mode ``rotor_speed`` at every mast angle (cached); this
+        vehicle when none is scheduled."""
+        if not self.rotor_speed_scheduled:
+            return self
+        hit = self.__dict__.get("_unscheduled")
+        if hit is None:
+            masts = tuple(replace(m, rotors=tuple(replace(mr, airplane_speed=None) for mr in m.rotors))
+                          for m in self.masts)
+            hit = replace(self, masts=masts)
+            self.__dict__["_unscheduled"] = hit
+        return hit
+
     def cg_at(self, mast_angle: float) -> np.ndarray:
         """c.g. from the reference point at mast angle beta_M [m] (linear travel); (B, 3) for beta_M (B,)."""
         return self.cg + self.cg_travel * (np.asarray(mast_angle, float)[..., None] / (0.5 * np.pi))
@@ -278,7 +311,7 @@ class Vehicle:
             Air velocity relative to the aircraft at the c.g., body axes [m/s]
             (-(u, v, w) in still air).
         mast_angle : float
-            beta_M [rad].
+            beta_M [rad] (also the rotor speed of scheduled rotors, :meth:`rotor_speeds`).
         roll, pitch : float or ndarray (B,)
             phi, theta [rad], for the weight in body axes.
         body_rates : ndarray (B, 3), optional
@@ -374,8 +407,9 @@ class Vehicle:
             rotor_res.append(res)
             rotors += out
             if not m.is_tail_rotor:
-                last = m.rotors[-1].rotor
-                wake.append(2.0 * out[-1]["lam0"] * last.tip_speed)
+                last = m.rotors[-1]
+                om = last.rotor_speed_at(mast_angle)
+                wake.append(2.0 * out[-1]["lam0"] * (last.rotor.tip_speed if om is None else om * last.rotor.radius))
         comp, comp_rows = {}, {}
         axis = mast_axis(mast_angle)
         wake_speed = np.add.reduce(np.asarray(wake), 0) / len(wake) if wake else None     # their mean
