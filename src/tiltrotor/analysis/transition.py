@@ -94,7 +94,7 @@ def nacelle_rate(command: float, angle: float, rate_limit: float, bandwidth: flo
     A first-order servo of bandwidth k [1/s] whose rate is limited to +-r [rad/s]: a step of the
     command is a ramp at r until the error is r/k, then an exponential of time constant 1/k.
     """
-    return float(np.clip(bandwidth * (command - angle), -rate_limit, rate_limit))
+    return min(max(float(bandwidth * (command - angle)), -rate_limit), rate_limit)     # np.clip of a scalar
 
 
 def _point_inertia(r) -> np.ndarray:
@@ -513,16 +513,20 @@ class _ExponentialStepper:
         integrated apart from the rigid body, with no rotor solve; the rate limit's switch inside a step
         is then resolved to the substep.
         """
-        from tiltrotor.dynamics.solve import rk4_step
-
         loop = self.loop
         n = max(1, int(np.ceil(self.h / 0.025 - 1e-9)))
         dt = self.h / n
-        f = lambda tt, y: np.array([nacelle_rate(loop.command(tt), y[0], loop.rate, loop.bandwidth)])
-        y = np.array([float(beta)])
+        f = lambda tt, y: nacelle_rate(loop.command(tt), y, loop.rate, loop.bandwidth)  # noqa: E731
+        y = float(beta)
         for j in range(n):
-            y = rk4_step(f, t + j * dt, y, dt)
-        return float(y[0] - beta)
+            # the classical Runge-Kutta step of dynamics.solve.rk4_step, in scalars (the same operations)
+            t0 = t + j * dt
+            k1 = f(t0, y)
+            k2 = f(t0 + 0.5 * dt, y + 0.5 * dt * k1)
+            k3 = f(t0 + 0.5 * dt, y + 0.5 * dt * k2)
+            k4 = f(t0 + dt, y + dt * k3)
+            y = y + (dt / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
+        return float(y - beta)
 
     def _straddles(self, b0: float, b1: float) -> bool:
         """An inner schedule point between the nacelle angles b0 and b1 [rad] (the step history crosses a kink).
