@@ -57,14 +57,18 @@ def itp_root(fun: Callable[[np.ndarray], np.ndarray], lo, hi, xtol, f_lo=None, f
     TOMS 47(1), 2020, Algorithm 1, with k1 = 0.2/(hi - lo), k2 = 2, n0 =
     :data:`ITP_SLACK`; the truncation is at least ``xtol/2`` so that the last
     interpolation step closes the bracket): superlinear on a smooth residual,
-    never more than ``ITP_SLACK`` evaluations beyond bisection to the same width. Vectorised: every call of ``fun``
-    receives the whole batch; elements already converged are held fixed.
+    never more than ``ITP_SLACK`` evaluations beyond bisection to the same width. Vectorised: every
+    step works on, and evaluates, only the elements still iterating (see ``fun``).
 
     Parameters
     ----------
     fun : callable
         ``fun(x) -> residual`` element-wise on arrays of the shape of
-        ``lo``/``hi``; expected ``fun(lo) >= 0 >= fun(hi)``.
+        ``lo``/``hi``; expected ``fun(lo) >= 0 >= fun(hi)``. When it has a
+        method ``fun.at(x, index)`` (the residual at only the flat indices
+        ``index`` of that shape, ``x`` 1-D), each step calls that with the
+        elements still iterating; otherwise ``fun`` gets the whole batch, the
+        finished elements at ``lo`` (the same roots either way).
     lo, hi : array_like
         Brackets (broadcast together).
     xtol : float or array_like
@@ -84,44 +88,78 @@ def itp_root(fun: Callable[[np.ndarray], np.ndarray], lo, hi, xtol, f_lo=None, f
         Evaluations of ``fun`` after the two at the ends.
     """
     lo, hi = np.broadcast_arrays(np.asarray(lo, float), np.asarray(hi, float))
-    a, b = lo.copy(), hi.copy()
-    fa = fun(a) if f_lo is None else np.broadcast_to(np.asarray(f_lo, float), a.shape).copy()
-    fb = fun(b) if f_hi is None else np.broadcast_to(np.asarray(f_hi, float), b.shape).copy()
+    shape = lo.shape
+    at = _subset_caller(fun, lo)
+    a, b = lo.ravel().copy(), hi.ravel().copy()
+    every = np.arange(a.size)
+    fa = at(a, every) if f_lo is None else np.broadcast_to(np.asarray(f_lo, float), shape).ravel().copy()
+    fb = at(b, every) if f_hi is None else np.broadcast_to(np.asarray(f_hi, float), shape).ravel().copy()
     bracketed = (fa >= 0.0) & (fb <= 0.0)
     below, above = fa < 0.0, fb > 0.0
-    eps = 0.5 * np.broadcast_to(np.asarray(xtol, float), a.shape)
+    eps = 0.5 * np.broadcast_to(np.asarray(xtol, float), shape).ravel()
     width0 = b - a
     n_max = np.ceil(np.log2(np.maximum(width0 / (2.0 * eps), 1.0))) + ITP_SLACK   # n_1/2 + n0
     k1 = 0.2 / np.where(width0 > 0.0, width0, 1.0)
     done = ~bracketed | (b - a <= 2.0 * eps) | (fa == 0.0) | (fb == 0.0)
     a = np.where(bracketed & (fb == 0.0) & (fa != 0.0), b, a)
     b = np.where(bracketed & (fa == 0.0), a, b)
+    act = np.flatnonzero(~done)            # the elements still iterating, and their working arrays
+    wa, wb, wfa, wfb, weps, wn, wk1 = a[act], b[act], fa[act], fb[act], eps[act], n_max[act], k1[act]
     j = 0
-    while not done.all():
-        width = b - a
-        mid = 0.5 * (a + b)
-        r = eps * np.exp2(n_max - j) - 0.5 * width
-        delta = np.maximum(k1 * width * width, eps)   # at least eps: the last step closes the bracket
-        df = fa - fb
-        xf = np.where(df > 0.0, (b * fa - a * fb) / np.where(df > 0.0, df, 1.0), mid)
+    while act.size:
+        width = wb - wa
+        mid = 0.5 * (wa + wb)
+        r = weps * np.exp2(wn - j) - 0.5 * width
+        delta = np.maximum(wk1 * width * width, weps)   # at least eps: the last step closes the bracket
+        df = wfa - wfb
+        xf = np.where(df > 0.0, (wb * wfa - wa * wfb) / np.where(df > 0.0, df, 1.0), mid)
         xf = np.where(np.isfinite(xf), xf, mid)
         sigma = np.sign(mid - xf)
         xt = np.where(delta <= np.abs(mid - xf), xf + sigma * delta, mid)
         x = np.where(np.abs(xt - mid) <= r, xt, mid - sigma * r)
-        x = np.where(done, a, x)
-        fx = fun(x)
+        fx = at(x, act)
         j += 1
-        move = ~done
-        up = move & (fx > 0.0)           # root above x
-        down = move & (fx < 0.0)
-        zero = move & ~up & ~down        # exactly zero (or NaN: treated as the upper end, as bisect does)
+        up = fx > 0.0                    # root above x
+        down = fx < 0.0
+        zero = ~up & ~down               # exactly zero (or NaN: treated as the upper end, as bisect does)
         zero_exact = zero & (fx == 0.0)
-        a, fa = np.where(up | zero_exact, x, a), np.where(up | zero_exact, fx, fa)
-        b, fb = np.where(down | zero, x, b), np.where(down | zero, fx, fb)
-        done = done | zero_exact | (b - a <= 2.0 * eps) | (j >= n_max + 1)
+        wa, wfa = np.where(up | zero_exact, x, wa), np.where(up | zero_exact, fx, wfa)
+        wb, wfb = np.where(down | zero, x, wb), np.where(down | zero, fx, wfb)
+        finished = zero_exact | (wb - wa <= 2.0 * weps) | (j >= wn + 1)
+        if finished.any():
+            a[act], b[act] = wa, wb
+            going = ~finished
+            act, wa, wb, wfa, wfb, weps, wn, wk1 = (v[going] for v in (act, wa, wb, wfa, wfb, weps, wn, wk1))
     x = 0.5 * (a + b)
-    x = np.where(below, lo, np.where(above, hi, x))
-    return x, bracketed, j
+    x = np.where(below, lo.ravel(), np.where(above, hi.ravel(), x))
+    return x.reshape(shape), bracketed.reshape(shape), j
+
+
+def _subset_caller(fun, filler):
+    """``at(x, index)``: ``fun`` at the flat indices ``index`` only (``fun.at``, or the whole batch at ``filler``)."""
+    if hasattr(fun, "at"):
+        return fun.at
+    shape, base = filler.shape, filler.ravel()
+
+    def at(x, index):
+        full = base.copy()
+        full[index] = x
+        return np.broadcast_to(fun(full.reshape(shape)), shape).ravel()[index]
+
+    return at
+
+
+class _Subset:
+    """``fun`` restricted to the flat indices ``index`` of its batch (a residual with ``at`` for a sub-solve)."""
+
+    def __init__(self, at, index):
+        self._at, self._index = at, index
+
+    def __call__(self, x):
+        return self._at(np.ravel(x), self._index).reshape(np.shape(x))
+
+    def at(self, x, index):
+        return self._at(x, self._index[index])
 
 
 def solve_stacked(M: np.ndarray, B: np.ndarray) -> np.ndarray:
@@ -382,44 +420,54 @@ def anderson_bjorck_root(fun: Callable[[np.ndarray], np.ndarray], lo, hi, xtol, 
     by ``1 - f_new/f_old`` (0.5 where that is not positive), so that both ends
     converge (Anderson & Bjorck, BIT 13, 1973; superlinear, order about 1.7). After
     ``max_iter`` steps the elements not yet converged finish by :func:`itp_root`
-    on their current bracket, which keeps bisection's worst case. Arguments and
-    results as :func:`itp_root` (``f_lo``, ``f_hi`` required; ``iterations`` counts
-    both stages).
+    on their current bracket, which keeps bisection's worst case. Each step works on,
+    and evaluates, only the elements still iterating (``fun.at`` as in :func:`itp_root`).
+    Arguments and results as :func:`itp_root` (``f_lo``, ``f_hi`` required; ``iterations``
+    counts both stages).
     """
     lo, hi = np.broadcast_arrays(np.asarray(lo, float), np.asarray(hi, float))
-    a, b = lo.copy(), hi.copy()
-    fa = np.broadcast_to(np.asarray(f_lo, float), a.shape).copy()
-    fb = np.broadcast_to(np.asarray(f_hi, float), b.shape).copy()
+    shape = lo.shape
+    fa = np.broadcast_to(np.asarray(f_lo, float), shape).ravel().copy()
+    fb = np.broadcast_to(np.asarray(f_hi, float), shape).ravel().copy()
     bracketed = (fa >= 0.0) & (fb <= 0.0)
     if not bracketed.all():
         return itp_root(fun, lo, hi, xtol, f_lo, f_hi)
-    eps = 0.5 * np.broadcast_to(np.asarray(xtol, float), a.shape)
-    kept = np.zeros(a.shape, np.int8)       # +1: a was replaced last (b kept), -1: b was replaced last
+    at = _subset_caller(fun, lo)
+    a, b = lo.ravel().copy(), hi.ravel().copy()
+    eps = 0.5 * np.broadcast_to(np.asarray(xtol, float), shape).ravel()
     done = (b - a <= 2.0 * eps) | (fa == 0.0) | (fb == 0.0)
     a = np.where(fb == 0.0, b, a)
     b = np.where(fa == 0.0, a, b)
-    ga, gb = fa.copy(), fb.copy()           # the scaled end residuals used for the interpolation
+    act = np.flatnonzero(~done)            # the elements still iterating, and their working arrays
+    wa, wb, wfa, wfb, weps = a[act], b[act], fa[act], fb[act], eps[act]
+    wga, wgb = wfa.copy(), wfb.copy()      # the scaled end residuals used for the interpolation
+    kept = np.zeros(act.size, np.int8)     # +1: a was replaced last (b kept), -1: b was replaced last
     j = 0
-    while not done.all() and j < max_iter:
-        dg = ga - gb
-        x = np.where(dg > 0.0, (b * ga - a * gb) / np.where(dg > 0.0, dg, 1.0), 0.5 * (a + b))
-        x = np.minimum(np.maximum(x, a + eps), b - eps)
-        x = np.where(done, a, x)
-        fx = fun(x)
+    while act.size and j < max_iter:
+        dg = wga - wgb
+        x = np.where(dg > 0.0, (wb * wga - wa * wgb) / np.where(dg > 0.0, dg, 1.0), 0.5 * (wa + wb))
+        x = np.minimum(np.maximum(x, wa + weps), wb - weps)
+        fx = at(x, act)
         j += 1
-        move = ~done
-        up = move & (fx > 0.0)              # root above x: x replaces a
-        down = move & (fx < 0.0)
-        zero = move & ~up & ~down
-        m_up = 1.0 - fx / np.where(ga != 0.0, ga, 1.0)
-        m_dn = 1.0 - fx / np.where(gb != 0.0, gb, 1.0)
-        gb = np.where(up & (kept == 1), gb * np.where(m_up > 0.0, m_up, 0.5), gb)
-        ga = np.where(down & (kept == -1), ga * np.where(m_dn > 0.0, m_dn, 0.5), ga)
-        a, fa, ga = np.where(up | zero, x, a), np.where(up | zero, fx, fa), np.where(up | zero, fx, ga)
-        b, fb, gb = np.where(down | zero, x, b), np.where(down | zero, fx, fb), np.where(down | zero, fx, gb)
+        up = fx > 0.0                       # root above x: x replaces a
+        down = fx < 0.0
+        zero = ~up & ~down
+        m_up = 1.0 - fx / np.where(wga != 0.0, wga, 1.0)
+        m_dn = 1.0 - fx / np.where(wgb != 0.0, wgb, 1.0)
+        wgb = np.where(up & (kept == 1), wgb * np.where(m_up > 0.0, m_up, 0.5), wgb)
+        wga = np.where(down & (kept == -1), wga * np.where(m_dn > 0.0, m_dn, 0.5), wga)
+        wa, wfa, wga = np.where(up | zero, x, wa), np.where(up | zero, fx, wfa), np.where(up | zero, fx, wga)
+        wb, wfb, wgb = np.where(down | zero, x, wb), np.where(down | zero, fx, wfb), np.where(down | zero, fx, wgb)
         kept = np.where(up, 1, np.where(down, -1, kept)).astype(np.int8)
-        done = done | zero | (b - a <= 2.0 * eps)
-    if not done.all():
-        x, _, k = itp_root(fun, a, b, 2.0 * eps, fa, fb)
-        return x, bracketed, j + k
-    return 0.5 * (a + b), bracketed, j
+        finished = zero | (wb - wa <= 2.0 * weps)
+        if finished.any():
+            a[act], b[act] = wa, wb
+            going = ~finished
+            act, wa, wb, wfa, wfb, weps, wga, wgb, kept = (
+                v[going] for v in (act, wa, wb, wfa, wfb, weps, wga, wgb, kept))
+    if act.size:
+        x_left, _, k = itp_root(_Subset(at, act), wa, wb, 2.0 * weps, wfa, wfb)
+        out = 0.5 * (a + b)
+        out[act] = x_left
+        return out.reshape(shape), bracketed.reshape(shape), j + k
+    return (0.5 * (a + b)).reshape(shape), bracketed.reshape(shape), j

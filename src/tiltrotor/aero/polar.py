@@ -136,8 +136,15 @@ class LinearPolar:
         cd = d0 + d1 * alpha + d2 * alpha * alpha
         if self.stall == "drop":
             w = np.clip((np.abs(alpha_e) - edge) / self.post_stall_width, 0.0, 1.0)
-            cl = (1.0 - w) * cl + w * np.sin(2.0 * alpha_e)
-            cd = cd + w * (2.0 * np.sin(alpha_e) ** 2)
+            past = w > 0.0           # the blend only where past stall (w = 0 leaves cl and cd bit for bit)
+            if past.all() or cl.ndim == 0:
+                cl = (1.0 - w) * cl + w * np.sin(2.0 * alpha_e)
+                cd = cd + w * (2.0 * np.sin(alpha_e) ** 2)
+            elif past.any():
+                w, ae = w[past], alpha_e[past]
+                cl, cd = cl.copy(), np.array(cd, copy=True)
+                cl[past] = (1.0 - w) * cl[past] + w * np.sin(2.0 * ae)
+                cd[past] = cd[past] + w * (2.0 * np.sin(ae) ** 2)
         rise, _ = self._drag_rise(mach)
         return cl, cd + rise
 

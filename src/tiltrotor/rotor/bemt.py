@@ -24,7 +24,7 @@ C_Q = Q/(rho pi R^2 (Omega R)^2 R) = C_P.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -209,14 +209,32 @@ def solve_axial_bemt(
     -------
     AxialBEMTSolution
     """
+    theta0, x, dx, ext, blade, lam_i, bracketed = annulus_roots(
+        rotor, collective, climb_ratio, external_inflow, elements=elements, spacing=spacing,
+        speed_of_sound=speed_of_sound, small_angle=small_angle, tip_loss=tip_loss, iterations=iterations,
+        initial=initial, initial_width=initial_width, root_method=root_method)
+    return _solution(blade.evaluate(ext + lam_i), x, dx, theta0, lam_i, bracketed, lam_i < -0.5 * ext)
+
+
+def annulus_roots(rotor: Rotor, collective, climb_ratio=0.0, external_inflow=None, *, elements: int = 50,
+                  spacing: str = "cosine", speed_of_sound: float = 340.294, small_angle: bool = False,
+                  tip_loss: bool | None = None, iterations: int = 52, initial=None, initial_width=None,
+                  root_method: str = "itp"):
+    """The annulus roots of :func:`solve_axial_bemt` without its final section evaluation.
+
+    Arguments as :func:`solve_axial_bemt`. For a caller that needs only the induced inflow of
+    most solves (the coaxial fixed point's passes) and forms the solution of the last one with
+    :func:`finish_solution`.
+
+    Returns
+    -------
+    theta0 (n_points, 1), x, dx (n_elements,), ext (n_points, n_elements), blade sections,
+    induced inflow lambda_i and bracketed (n_points, n_elements)
+    """
     theta0, x, dx, ext = _setup(rotor, collective, climb_ratio, external_inflow, elements, spacing)
     blade = _BladeSections(rotor, x, theta0 + rotor.twist(x), speed_of_sound, small_angle,
                            rotor.tip_loss == "prandtl" if tip_loss is None else tip_loss)
-
-    def residual(lam_i):
-        sec = blade.evaluate(ext + lam_i)
-        return sec.thrust_gradient - 4.0 * sec.loss * x * momentum_flux(lam_i, ext)
-
+    residual = _Residual(blade, ext)
     lo = LAMBDA_MIN - 0.5 * ext
     hi = np.full_like(lo, LAMBDA_MAX)
     xtol = (hi - lo) * 2.0**-iterations
@@ -226,16 +244,50 @@ def solve_axial_bemt(
         half = GUESS_WIDTH if initial_width is None else np.asarray(initial_width, float)
         g_lo = np.clip(guess - half, lo, hi)
         g_hi = np.clip(guess + half, lo, hi)
-        r_lo, r_hi = residual(g_lo), residual(g_hi)
+        r_lo, r_hi = residual(np.stack((g_lo, g_hi)))       # both ends in one evaluation
         narrow = (r_lo >= 0.0) & (r_hi <= 0.0)
         if not narrow.all():       # the full bracket where the guess does not bracket the root
-            r_lo, r_hi = np.where(narrow, r_lo, residual(lo)), np.where(narrow, r_hi, residual(hi))
+            miss = np.flatnonzero(~narrow)
+            r_lo, r_hi = r_lo.copy(), r_hi.copy()
+            r_lo.flat[miss] = residual.at(lo.ravel()[miss], miss)
+            r_hi.flat[miss] = residual.at(hi.ravel()[miss], miss)
         lo, hi, f_lo, f_hi = np.where(narrow, g_lo, lo), np.where(narrow, g_hi, hi), r_lo, r_hi
     if initial is not None and root_method == "anderson-bjorck":
         lam_i, bracketed, _ = anderson_bjorck_root(residual, lo, hi, xtol, f_lo, f_hi)
     else:
         lam_i, bracketed, _ = itp_root(residual, lo, hi, xtol, f_lo, f_hi)
+    return theta0, x, dx, ext, blade, lam_i, bracketed
+
+
+def finish_solution(blade, x, dx, theta0, ext, lam_i, bracketed) -> AxialBEMTSolution:
+    """The :class:`AxialBEMTSolution` of :func:`annulus_roots`' results (rows may be a subset's)."""
     return _solution(blade.evaluate(ext + lam_i), x, dx, theta0, lam_i, bracketed, lam_i < -0.5 * ext)
+
+
+class _Residual:
+    """The annulus balance g(lambda_i) = dC_T/dx - 4 F x lambda_i |lambda| of one batch (module docstring).
+
+    Called on arrays broadcasting with the batch (n_points, n_elements); ``at(lam_i, index)``
+    evaluates only the flat indices ``index`` of the batch (the root solves' unconverged elements).
+    """
+
+    def __init__(self, blade, ext):
+        self.blade, self.ext = blade, ext
+        self._flat = None
+
+    def __call__(self, lam_i):
+        sec = self.blade.evaluate(self.ext + lam_i)
+        return sec.thrust_gradient - 4.0 * sec.loss * self.blade.x * momentum_flux(lam_i, self.ext)
+
+    def at(self, lam_i, index):
+        if self._flat is None:
+            b, shape = self.blade, self.ext.shape
+            self._flat = tuple(np.broadcast_to(v, shape).ravel() for v in
+                               (b.x, b.pitch, b.rotor.local_solidity(b.x), self.ext))
+        x, pitch, sigma, ext = (v[index] for v in self._flat)
+        sub = replace(self.blade, x=x, pitch=pitch, sigma=sigma)
+        sec = sub.evaluate(ext + lam_i)
+        return sec.thrust_gradient - 4.0 * sec.loss * x * momentum_flux(lam_i, ext)
 
 
 def solve_axial_bet(
@@ -339,6 +391,7 @@ class _BladeSections:
     small_angle: bool
     prandtl: bool
     lift_end: float | np.ndarray = 1.0
+    sigma: np.ndarray | None = None     # local solidity at ``x`` (default: the rotor's, computed)
 
     def evaluate(self, lam) -> _Sections:
         """Sections at the inflow ratio ``lam`` (velocities over Omega R, so chord -> local solidity).
@@ -352,7 +405,7 @@ class _BladeSections:
         r, x = self.rotor, self.x
         end = float(r.tip_loss) if isinstance(r.tip_loss, float) else self.lift_end
         lifting = np.where(x <= end, 1.0, 0.0)
-        sigma = r.local_solidity(x)
+        sigma = r.local_solidity(x) if self.sigma is None else self.sigma
         if self.small_angle:
             phi = lam / x
             u2, cphi, sphi = np.broadcast_to(x * x, lam.shape), np.ones_like(lam), phi
