@@ -224,7 +224,7 @@ def annulus_roots(rotor: Rotor, collective, climb_ratio=0.0, external_inflow=Non
 
     Arguments as :func:`solve_axial_bemt`. For a caller that needs only the induced inflow of
     most solves (the coaxial fixed point's passes) and forms the solution of the last one with
-    :func:`finish_solution`.
+    :func:`solution_at`.
 
     Returns
     -------
@@ -259,9 +259,20 @@ def annulus_roots(rotor: Rotor, collective, climb_ratio=0.0, external_inflow=Non
     return theta0, x, dx, ext, blade, lam_i, bracketed
 
 
-def finish_solution(blade, x, dx, theta0, ext, lam_i, bracketed) -> AxialBEMTSolution:
-    """The :class:`AxialBEMTSolution` of :func:`annulus_roots`' results (rows may be a subset's)."""
-    return _solution(blade.evaluate(ext + lam_i), x, dx, theta0, lam_i, bracketed, lam_i < -0.5 * ext)
+def solution_at(rotor: Rotor, collective, climb_ratio, external_inflow, induced, valid, *, elements: int = 50,
+                spacing: str = "cosine", speed_of_sound: float = 340.294, small_angle: bool = False,
+                tip_loss: bool | None = None, **_root_options) -> AxialBEMTSolution:
+    """The :class:`AxialBEMTSolution` at given induced inflows (roots from :func:`annulus_roots`).
+
+    The same section evaluation as the end of :func:`solve_axial_bemt` (the arguments as there;
+    the root solve's options are ignored), for rows collected from several :func:`annulus_roots`
+    calls. ``valid``: their ``bracketed``.
+    """
+    theta0, x, dx, ext = _setup(rotor, collective, climb_ratio, external_inflow, elements, spacing)
+    blade = _BladeSections(rotor, x, theta0 + rotor.twist(x), speed_of_sound, small_angle,
+                           rotor.tip_loss == "prandtl" if tip_loss is None else tip_loss)
+    lam_i = np.asarray(induced, float)
+    return _solution(blade.evaluate(ext + lam_i), x, dx, theta0, lam_i, valid, lam_i < -0.5 * ext)
 
 
 class _Residual:

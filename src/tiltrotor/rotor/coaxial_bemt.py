@@ -54,7 +54,7 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 
 from tiltrotor.errors import ConvergenceError
-from tiltrotor.rotor.bemt import GUESS_WIDTH, AxialBEMTSolution, solve_axial_bemt
+from tiltrotor.rotor.bemt import GUESS_WIDTH, AxialBEMTSolution, annulus_roots, solution_at
 from tiltrotor.rotor.geometry import CoaxialPair, radial_stations
 
 #: Bracket of a fixed-point pass's annulus solves about the previous pass's induced inflow: half-width
@@ -176,8 +176,10 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
     prev_inflow, prev_resid = np.zeros(n), np.zeros(n)  # previous pass, for the secant (Aitken) step
     slope_out = np.full(n, np.nan)
     known = None if slope0 is None else np.asarray(slope0, float)
-    upper = lower = None
-    wake_before, used = None, np.zeros(n)     # the last pass's upper wake at the lower rotor, inflow at the upper
+    # each point's last pass: both rotors' induced inflows and bracketing, the upper wake at the
+    # lower rotor and the inflow assumed at the upper disk (the solutions are formed from them at the end)
+    lam_u = lam_l = ok_u = ok_l = None
+    wake_before, used = None, np.zeros(n)
     guess_u, guess_l = (None, None) if initial is None else initial
     width0 = None if initial_width is None else np.broadcast_to(np.asarray(initial_width, float), (n,))
     act = np.arange(n)              # the points still iterating; a converged point keeps its last pass
@@ -185,30 +187,33 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
         # each pass starts its annulus solves from the previous pass's induced inflows, in a bracket
         # of half-width a little over the change of the inflow each rotor sees (an annulus's induced
         # inflow moves by less than its external inflow does: d lambda_i / d lambda_ext in (-1, 0))
-        if upper is None:
+        first = lam_u is None
+        if first:
             width_u = None if guess_u is None or width0 is None else width0[act, None]
             width_l = width_u
         else:
             width_u = (WIDTH_FACTOR * np.abs(inflow[act] - used[act]) + WIDTH_FLOOR)[:, None] if sized else None
-        sub_u = solve_axial_bemt(up, theta_u[act], climb_u[act], external_inflow=inflow[act, None],
-                                 initial=(None if guess_u is None else guess_u[act]) if upper is None
-                                 else upper.induced[act], initial_width=width_u, **bemt_options)
-        wake = _upper_wake_at_lower(sub_u, pair, x_lower)
-        if upper is not None:
+        _, x_u, _, _, _, sub_u, val_u = annulus_roots(
+            up, theta_u[act], climb_u[act], inflow[act, None],
+            initial=(None if guess_u is None else guess_u[act]) if first else lam_u[act],
+            initial_width=width_u, **bemt_options)
+        wake = _upper_wake_at_lower(sub_u, x_u, pair, x_lower)
+        if not first:
             width_l = ((WIDTH_FACTOR * np.max(np.abs(wake - wake_before[act]), axis=1) + WIDTH_FLOOR)[:, None]
                        if sized else None)
-        sub_l = solve_axial_bemt(lo, theta_l[act], climb_l[act], external_inflow=wake,
-                                 initial=(None if guess_l is None else guess_l[act]) if lower is None
-                                 else lower.induced[act], initial_width=width_l, **bemt_options)
-        if wake_before is None:
+        _, x_l, dx_l, _, _, sub_l, val_l = annulus_roots(
+            lo, theta_l[act], climb_l[act], wake,
+            initial=(None if guess_l is None else guess_l[act]) if first else lam_l[act],
+            initial_width=width_l, **bemt_options)
+        if first:
             wake_before = np.zeros((n, wake.shape[1]))
+            lam_u, ok_u = np.zeros((n, sub_u.shape[1])), np.zeros((n, sub_u.shape[1]), bool)
+            lam_l, ok_l = np.zeros((n, sub_l.shape[1])), np.zeros((n, sub_l.shape[1]), bool)
         wake_before[act], used[act] = wake, inflow[act]
-        whole = act.size == n
-        upper = sub_u if whole else _scatter(upper, act, sub_u)
-        lower = sub_l if whole else _scatter(lower, act, sub_l)
+        lam_u[act], ok_u[act], lam_l[act], ok_l[act] = sub_u, val_u, sub_l, val_l
         if not pair.upper_interference:
             break
-        resid = _lower_induced_at_upper(sub_l, pair) - inflow[act]
+        resid = _lower_induced_at_upper(sub_l, x_l, dx_l, pair) - inflow[act]
         change[act] = np.abs(resid)
         going = np.abs(resid) >= interference_tol if passes is None else np.ones(act.size, bool)
         if not going.any():
@@ -227,33 +232,41 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
         act, step, resid = act[going], step[going], resid[going]
         prev_inflow[act], prev_resid[act] = inflow[act], resid
         inflow[act] = inflow[act] + step
+    # each point's sections at its last pass (the annulus roots' own evaluation, once per point)
+    upper = solution_at(up, theta_u, climb_u, used[:, None], lam_u, ok_u, **bemt_options)
+    lower = solution_at(lo, theta_l, climb_l, wake_before, lam_l, ok_l, **bemt_options)
     return CoaxialBEMTSolution(pair, upper, lower,
                                upper.collective - lower.collective,
                                upper.torque_coefficient - _lower_torque_on_upper(lower, pair),
                                change < max(interference_tol, 1e-10), inflow, change), slope_out
 
 
-def _upper_wake_at_lower(upper: AxialBEMTSolution, pair: CoaxialPair, x_lower: np.ndarray) -> np.ndarray:
-    """Extra inflow ratio (on the lower rotor's Omega R) at the lower stations, (n_points, n_x)."""
+def _upper_wake_at_lower(induced: np.ndarray, x_upper: np.ndarray, pair: CoaxialPair,
+                         x_lower: np.ndarray) -> np.ndarray:
+    """Extra inflow ratio (on the lower rotor's Omega R) at the lower stations, (n_points, n_x).
+
+    ``induced`` (n_points, n_upper): the upper rotor's induced inflow at its stations ``x_upper``.
+    """
     f = pair.wake_contraction
     up, lo = pair.upper, pair.lower
     x_up = x_lower * np.sqrt(f) * lo.radius / up.radius      # upper station feeding each lower station
     inside = x_up <= 1.0
-    wake = np.stack([np.interp(x_up, upper.x, row) for row in upper.induced])
+    wake = np.stack([np.interp(x_up, x_upper, row) for row in induced])
     wake = np.maximum(wake, 0.0) * f * up.tip_speed / lo.tip_speed
     return np.where(inside, wake, 0.0)
 
 
-def _lower_induced_at_upper(lower: AxialBEMTSolution, pair: CoaxialPair) -> np.ndarray:
+def _lower_induced_at_upper(induced: np.ndarray, x: np.ndarray, dx: np.ndarray, pair: CoaxialPair) -> np.ndarray:
     """Mean induced inflow of the lower rotor felt at the upper disk (upper Omega R), (n_points,).
 
-    The lower rotor's own induced inflow, area-averaged over its disk, is
+    ``induced`` (n_points, n_lower): the lower rotor's induced inflow at its stations ``x``
+    (widths ``dx``). Its own induced inflow, area-averaged over its disk, is
     carried upstream by the on-axis decay of an actuator disk,
     v(z)/v_0 = 1 - z/sqrt(z^2 + R^2) at a distance z ahead of it (Leishman,
     2nd ed., §2.8 / eq. 2.93 reflected upstream), applied uniformly.
     """
     up, lo = pair.upper, pair.lower
-    mean = 2.0 * (lower.induced * lower.x) @ lower.dx / (1.0 - lo.root_cutout**2)
+    mean = 2.0 * (induced * x) @ dx / (1.0 - lo.root_cutout**2)
     s = pair.spacing / lo.radius
     return np.maximum(mean, 0.0) * (1.0 - s / np.hypot(s, 1.0)) * lo.tip_speed / up.tip_speed
 
