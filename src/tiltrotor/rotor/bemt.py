@@ -245,18 +245,53 @@ def annulus_roots(rotor: Rotor, collective, climb_ratio=0.0, external_inflow=Non
         g_lo = np.clip(guess - half, lo, hi)
         g_hi = np.clip(guess + half, lo, hi)
         r_lo, r_hi = residual(np.stack((g_lo, g_hi)))       # both ends in one evaluation
-        narrow = (r_lo >= 0.0) & (r_hi <= 0.0)
-        if not narrow.all():       # the full bracket where the guess does not bracket the root
-            miss = np.flatnonzero(~narrow)
-            r_lo, r_hi = r_lo.copy(), r_hi.copy()
-            r_lo.flat[miss] = residual.at(lo.ravel()[miss], miss)
-            r_hi.flat[miss] = residual.at(hi.ravel()[miss], miss)
-        lo, hi, f_lo, f_hi = np.where(narrow, g_lo, lo), np.where(narrow, g_hi, hi), r_lo, r_hi
+        miss = np.flatnonzero(~((r_lo >= 0.0) & (r_hi <= 0.0)))
+        if miss.size:              # where the guess does not bracket the root: a bracket near it
+            _rebracket(residual, miss, lo, hi, g_lo, g_hi, r_lo, r_hi)
+        lo, hi, f_lo, f_hi = g_lo, g_hi, r_lo, r_hi
     if initial is not None and root_method == "anderson-bjorck":
         lam_i, bracketed, _ = anderson_bjorck_root(residual, lo, hi, xtol, f_lo, f_hi)
     else:
         lam_i, bracketed, _ = itp_root(residual, lo, hi, xtol, f_lo, f_hi)
     return theta0, x, dx, ext, blade, lam_i, bracketed
+
+
+def _rebracket(residual, miss, lo, hi, a, b, fa, fb) -> None:
+    """Brackets, in place in ``a``, ``b`` (residuals ``fa``, ``fb``), of the annuli ``miss`` whose guess missed.
+
+    The residual falls through its root, so of the points evaluated the highest with a residual
+    >= 0 and the next one above it with a residual <= 0 bracket it: the guess's two ends, and
+    two about their secant's root (half-width that of the guess bracket plus a tenth of the
+    secant's step), then the full bracket's end (``lo``, ``hi``) on a side where none of them
+    lies. The root of a bracket is its own, so only the evaluations a miss costs depend on this.
+    """
+    flat = (a.reshape(-1), b.reshape(-1), fa.reshape(-1), fb.reshape(-1))
+    ga, gb, ra, rb = (v[miss] for v in flat)
+    full_lo, full_hi = lo.reshape(-1)[miss], hi.reshape(-1)[miss]
+    dr, dg = rb - ra, gb - ga
+    secant = (dr < 0.0) & (dg > 0.0)
+    mid = 0.5 * (ga + gb)
+    root = np.where(secant, ga - ra * dg / np.where(secant, dr, -1.0), mid)
+    half = 0.5 * dg + 0.1 * np.abs(root - mid)
+    c_lo = np.clip(root - half, full_lo, full_hi)
+    c_hi = np.clip(root + half, full_lo, full_hi)
+    r_c = residual.at(np.concatenate((c_lo, c_hi)), np.concatenate((miss, miss)))
+    points, res = np.stack((ga, gb, c_lo, c_hi)), np.stack((ra, rb, r_c[:miss.size], r_c[miss.size:]))
+    cols = np.arange(miss.size)
+    below = np.where(res >= 0.0, points, -np.inf)
+    k = np.argmax(below, axis=0)
+    new_a, new_fa = below[k, cols], res[k, cols]
+    above = np.where((res <= 0.0) & (points >= new_a), points, np.inf)
+    k = np.argmin(above, axis=0)
+    new_b, new_fb = above[k, cols], res[k, cols]
+    need_a, need_b = np.flatnonzero(~np.isfinite(new_a)), np.flatnonzero(~np.isfinite(new_b))
+    if need_a.size or need_b.size:     # the full bracket's end on the side no point lies
+        new_a[need_a], new_b[need_b] = full_lo[need_a], full_hi[need_b]
+        r_end = residual.at(np.concatenate((new_a[need_a], new_b[need_b])),
+                            np.concatenate((miss[need_a], miss[need_b])))
+        new_fa[need_a], new_fb[need_b] = r_end[:need_a.size], r_end[need_a.size:]
+    for v, new in zip(flat, (new_a, new_b, new_fa, new_fb)):
+        v[miss] = new
 
 
 def solution_at(rotor: Rotor, collective, climb_ratio, external_inflow, induced, valid, *, elements: int = 50,
