@@ -444,22 +444,34 @@ def anderson_bjorck_root(fun: Callable[[np.ndarray], np.ndarray], lo, hi, xtol, 
     kept = np.zeros(act.size, np.int8)     # +1: a was replaced last (b kept), -1: b was replaced last
     j = 0
     while act.size and j < max_iter:
-        dg = wga - wgb
-        x = np.where(dg > 0.0, (wb * wga - wa * wgb) / np.where(dg > 0.0, dg, 1.0), 0.5 * (wa + wb))
+        # ga > 0 > gb on every element still iterating (an end's residual is replaced by a nonzero
+        # one of its sign and only ever scaled by a positive factor), so ga - gb > 0
+        x = (wb * wga - wa * wgb) / (wga - wgb)
         x = np.minimum(np.maximum(x, wa + weps), wb - weps)
         fx = at(x, act)
         j += 1
         up = fx > 0.0                       # root above x: x replaces a
         down = fx < 0.0
-        zero = ~up & ~down
-        m_up = 1.0 - fx / np.where(wga != 0.0, wga, 1.0)
-        m_dn = 1.0 - fx / np.where(wgb != 0.0, wgb, 1.0)
-        wgb = np.where(up & (kept == 1), wgb * np.where(m_up > 0.0, m_up, 0.5), wgb)
-        wga = np.where(down & (kept == -1), wga * np.where(m_dn > 0.0, m_dn, 0.5), wga)
-        wa, wfa, wga = np.where(up | zero, x, wa), np.where(up | zero, fx, wfa), np.where(up | zero, fx, wga)
-        wb, wfb, wgb = np.where(down | zero, x, wb), np.where(down | zero, fx, wfb), np.where(down | zero, fx, wgb)
-        kept = np.where(up, 1, np.where(down, -1, kept)).astype(np.int8)
-        finished = zero | (wb - wa <= 2.0 * weps)
+        a_new = ~down                       # x replaces a where the root is above it or fx = 0 (or NaN)
+        b_new = ~up
+        # the end kept twice in a row has its residual scaled (Anderson-Bjorck)
+        scale_b = up & (kept == 1)
+        if scale_b.any():
+            m = 1.0 - fx[scale_b] / wga[scale_b]
+            wgb[scale_b] *= np.where(m > 0.0, m, 0.5)
+        scale_a = down & (kept == -1)
+        if scale_a.any():
+            m = 1.0 - fx[scale_a] / wgb[scale_a]
+            wga[scale_a] *= np.where(m > 0.0, m, 0.5)
+        np.copyto(wa, x, where=a_new)
+        np.copyto(wfa, fx, where=a_new)
+        np.copyto(wga, fx, where=a_new)
+        np.copyto(wb, x, where=b_new)
+        np.copyto(wfb, fx, where=b_new)
+        np.copyto(wgb, fx, where=b_new)
+        kept[up] = 1
+        kept[down] = -1
+        finished = (a_new & b_new) | (wb - wa <= 2.0 * weps)
         if finished.any():
             a[act], b[act] = wa, wb
             going = ~finished

@@ -120,7 +120,9 @@ class LinearPolar:
 
     def _values(self, alpha, mach):
         """(cl, cd) of :meth:`lift_drag_derivatives` without the derivatives (the same operations, in its order)."""
-        alpha, mach = np.broadcast_arrays(np.asarray(alpha, dtype=float), np.asarray(mach, dtype=float))
+        alpha, mach = np.asarray(alpha, dtype=float), np.asarray(mach, dtype=float)
+        if alpha.shape != mach.shape:
+            alpha, mach = np.broadcast_arrays(alpha, mach)
         alpha_e = alpha - self.zero_lift_angle
         raw = self.lift_slope * alpha_e
         cmax, a = self.max_lift_coefficient, self.lift_slope
@@ -131,11 +133,11 @@ class LinearPolar:
             edge = cmax * beta / a
         else:
             edge = cmax * 1.0 / a                         # beta = 1
-        cl = np.clip(raw, -cmax, cmax)
+        cl = np.minimum(np.maximum(raw, -cmax), cmax)     # np.clip, without its overhead on small arrays
         d0, d1, d2 = self.drag_coefficients
         cd = d0 + d1 * alpha + d2 * alpha * alpha
         if self.stall == "drop":
-            w = np.clip((np.abs(alpha_e) - edge) / self.post_stall_width, 0.0, 1.0)
+            w = np.minimum(np.maximum((np.abs(alpha_e) - edge) / self.post_stall_width, 0.0), 1.0)
             past = w > 0.0           # the blend only where past stall (w = 0 leaves cl and cd bit for bit)
             if past.all() or cl.ndim == 0:
                 cl = (1.0 - w) * cl + w * np.sin(2.0 * alpha_e)

@@ -138,10 +138,11 @@ def prandtl_loss(x, phi, blades: int, root_cutout: float, tip: bool = True, root
         x_0 [-].
     """
     s = np.maximum(np.abs(np.sin(phi)), 1e-9)
-    loss = np.ones(np.broadcast(x, phi).shape)
-    if tip:
+    if tip:                  # (2/pi) arccos(...): as 1 * (2/pi) * arccos(...), bit for bit
         f = 0.5 * blades * (1.0 - x) / (x * s)
-        loss = loss * (2.0 / np.pi) * np.arccos(np.exp(-np.minimum(f, 50.0)))
+        loss = (2.0 / np.pi) * np.arccos(np.exp(-np.minimum(f, 50.0)))
+    else:
+        loss = np.ones(np.broadcast(x, phi).shape)
     if root and root_cutout > 0.0:
         f = 0.5 * blades * (x - root_cutout) / (root_cutout * s)
         loss = loss * (2.0 / np.pi) * np.arccos(np.exp(-np.minimum(f, 50.0)))

@@ -215,6 +215,8 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
             break
         resid = _lower_induced_at_upper(sub_l, x_l, dx_l, pair) - inflow[act]
         change[act] = np.abs(resid)
+        if _TRACE is not None:
+            _TRACE.append((k, act.copy(), resid.copy()))
         going = np.abs(resid) >= interference_tol if passes is None else np.ones(act.size, bool)
         if not going.any():
             break
@@ -239,6 +241,9 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
                                upper.collective - lower.collective,
                                upper.torque_coefficient - _lower_torque_on_upper(lower, pair),
                                change < max(interference_tol, 1e-10), inflow, change), slope_out
+
+
+_TRACE = None
 
 
 def _upper_wake_at_lower(induced: np.ndarray, x_upper: np.ndarray, pair: CoaxialPair,
