@@ -62,6 +62,10 @@ from tiltrotor.rotor.geometry import CoaxialPair, radial_stations
 #: does not bracket the root the full bracket is solved: the width changes the cost, not the root.
 WIDTH_FACTOR = 1.5
 WIDTH_FLOOR = 1e-9
+#: Bracket half-width of the first pass's annulus solves about the extrapolation of a point's last two
+#: evaluations: this fraction of the change it predicts plus PREDICTION_FLOOR.
+PREDICTION_FRACTION = 0.3
+PREDICTION_FLOOR = 1e-9
 #: Accuracy of the torque balance's annulus roots, as that many halvings of the full bracket
 #: (1.7e-13 in lambda_i, below the interference fixed point's 1e-12).
 ROOT_HALVINGS = 44
@@ -181,34 +185,50 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
     lam_u = lam_l = ok_u = ok_l = None
     wake_before, used = None, np.zeros(n)
     guess_u, guess_l = (None, None) if initial is None else initial
-    width0 = None if initial_width is None else np.broadcast_to(np.asarray(initial_width, float), (n,))
+    if initial_width is None or isinstance(initial_width, tuple):
+        width0 = initial_width
+    else:
+        width0 = (np.broadcast_to(np.asarray(initial_width, float), (n,))[:, None],) * 2
     act = np.arange(n)              # the points still iterating; a converged point keeps its last pass
     for k in range(limit):
         # each pass starts its annulus solves from the previous pass's induced inflows, in a bracket
         # of half-width a little over the change of the inflow each rotor sees (an annulus's induced
         # inflow moves by less than its external inflow does: d lambda_i / d lambda_ext in (-1, 0))
         first = lam_u is None
+        start_u = start_l = None
         if first:
-            width_u = None if guess_u is None or width0 is None else width0[act, None]
-            width_l = width_u
+            width_u, width_l = (None, None) if guess_u is None or width0 is None else (w[act] for w in width0)
+            start_u = None if guess_u is None else guess_u[act]
+            start_l = None if guess_l is None else guess_l[act]
+        elif sized and k > 1:
+            # from the third pass each rotor's induced inflow is extrapolated linearly in the inflow
+            # assumed at the upper disk, from the last two passes, in a bracket of a fraction of the
+            # change predicted (the fixed point's steps fall superlinearly, the extrapolation's
+            # error with the product of the last two)
+            start_u, width_u, start_l, width_l = _extrapolate(inflow[act], used[act], before_used[act],
+                                                              (lam_u[act], before_u[act]),
+                                                              (lam_l[act], before_l[act]))
         else:
             width_u = (WIDTH_FACTOR * np.abs(inflow[act] - used[act]) + WIDTH_FLOOR)[:, None] if sized else None
         _, x_u, _, _, _, sub_u, val_u = annulus_roots(
             up, theta_u[act], climb_u[act], inflow[act, None],
-            initial=(None if guess_u is None else guess_u[act]) if first else lam_u[act],
+            initial=lam_u[act] if start_u is None and not first else start_u,
             initial_width=width_u, **bemt_options)
         wake = _upper_wake_at_lower(sub_u, x_u, pair, x_lower)
-        if not first:
+        if not first and start_l is None:
             width_l = ((WIDTH_FACTOR * np.max(np.abs(wake - wake_before[act]), axis=1) + WIDTH_FLOOR)[:, None]
                        if sized else None)
         _, x_l, dx_l, _, _, sub_l, val_l = annulus_roots(
             lo, theta_l[act], climb_l[act], wake,
-            initial=(None if guess_l is None else guess_l[act]) if first else lam_l[act],
+            initial=lam_l[act] if start_l is None and not first else start_l,
             initial_width=width_l, **bemt_options)
+        if sized and not first:
+            before_u[act], before_l[act], before_used[act] = lam_u[act], lam_l[act], used[act]
         if first:
             wake_before = np.zeros((n, wake.shape[1]))
             lam_u, ok_u = np.zeros((n, sub_u.shape[1])), np.zeros((n, sub_u.shape[1]), bool)
             lam_l, ok_l = np.zeros((n, sub_l.shape[1])), np.zeros((n, sub_l.shape[1]), bool)
+            before_u, before_l, before_used = np.zeros_like(lam_u), np.zeros_like(lam_l), np.zeros(n)
         wake_before[act], used[act] = wake, inflow[act]
         lam_u[act], ok_u[act], lam_l[act], ok_l[act] = sub_u, val_u, sub_l, val_l
         if not pair.upper_interference:
@@ -216,7 +236,7 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
         resid = _lower_induced_at_upper(sub_l, x_l, dx_l, pair) - inflow[act]
         change[act] = np.abs(resid)
         if _TRACE is not None:
-            _TRACE.append((k, act.copy(), resid.copy()))
+            _TRACE.append((k, act.copy(), resid.copy(), start_u, sub_u, start_l, sub_l))
         going = np.abs(resid) >= interference_tol if passes is None else np.ones(act.size, bool)
         if not going.any():
             break
@@ -244,6 +264,26 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
 
 
 _TRACE = None
+
+#: Bracket half-width of the extrapolated induced inflows (third pass on): this fraction of the change
+#: the extrapolation predicts, plus EXTRAPOLATION_FLOOR (about the roots' accuracy, 1.7e-13).
+EXTRAPOLATION_FRACTION = 0.05
+EXTRAPOLATION_FLOOR = 2e-13
+
+
+def _extrapolate(inflow, used, before, upper, lower):
+    """Guesses and bracket half-widths of both rotors' induced inflows at the upper-disk inflow ``inflow``.
+
+    Linear in that inflow through the last two passes (``used``, ``before``; ``upper``, ``lower``:
+    (last, before last) induced inflows, (n_points, n_elements)).
+    """
+    step = used - before
+    w = np.where(step != 0.0, (inflow - used) / np.where(step != 0.0, step, 1.0), 0.0)[:, None]
+    out = []
+    for last, prior in (upper, lower):
+        change = w * (last - prior)
+        out += [last + change, EXTRAPOLATION_FRACTION * np.abs(change) + EXTRAPOLATION_FLOOR]
+    return tuple(out)
 
 
 def _upper_wake_at_lower(induced: np.ndarray, x_upper: np.ndarray, pair: CoaxialPair,
@@ -396,9 +436,15 @@ class _Warm:
         inflow = self.inflow[0, idx] + w * (self.inflow[0, idx] - self.inflow[1, idx])
         upper = self.upper[0, idx] + w[:, None] * (self.upper[0, idx] - self.upper[1, idx])
         lower = self.lower[0, idx] + w[:, None] * (self.lower[0, idx] - self.lower[1, idx])
-        # bracket half-width about the guess: GUESS_WIDTH about an extrapolation; without one each
-        # rotor's collective has moved by |delta - d1|/2 and an annulus's lambda_i by less than x times that
-        width = GUESS_WIDTH + np.where(two, 0.0, 0.75 * np.abs(delta - d1))
+        change_u = w[:, None] * (self.upper[0, idx] - self.upper[1, idx])
+        change_l = w[:, None] * (self.lower[0, idx] - self.lower[1, idx])
+        self.last = (two, change_u, change_l, np.abs(delta - d1))
+        # bracket half-width about the guess: about an extrapolation PREDICTION_FRACTION of the change
+        # it predicts plus PREDICTION_FLOOR; without one GUESS_WIDTH plus, as each rotor's collective
+        # has moved by |delta - d1|/2 and an annulus's lambda_i by less than x times that, 0.75 |delta - d1|
+        one = (GUESS_WIDTH + 0.75 * np.abs(delta - d1))[:, None]
+        width = tuple(np.where(two[:, None], PREDICTION_FRACTION * np.abs(c) + PREDICTION_FLOOR, one)
+                      for c in (change_u, change_l))
         return np.maximum(inflow, 0.0), (upper, lower), self.slope[idx], width
 
     def store(self, delta, idx, sol, slope):
