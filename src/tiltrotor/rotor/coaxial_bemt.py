@@ -365,7 +365,7 @@ def torque_balanced_coaxial(pair: CoaxialPair, collective_mean, climb_ratio=0.0,
     options = ({"iterations": ROOT_HALVINGS, "root_method": "anderson-bjorck", **bemt_options} if warm_start
                else bemt_options)
 
-    def torque(delta, idx):
+    def evaluate(delta, idx):
         from_lower, initial, slope, width = warm.predict(delta, idx)
         if not warm_start:
             from_lower, initial, slope, width = (None if initial is None else warm.inflow[0, idx]), None, None, None
@@ -373,7 +373,12 @@ def torque_balanced_coaxial(pair: CoaxialPair, collective_mean, climb_ratio=0.0,
         s, slope_new = _solve_pair(pair, m + 0.5 * delta, m - 0.5 * delta, climb[idx], from_lower, None, 1e-12,
                                    initial, slope, options, width, warm_start)
         warm.store(delta, idx, s, slope_new)
-        return s, s.torque_residual
+        return s
+
+    # a point's evaluation at a differential collective it has been evaluated at already (the clipped
+    # steps of a point that runs away return to the same iterates) is that evaluation (warm_start)
+    torque = _Recall(evaluate, mean.size) if warm_start else (lambda d, i, recall=None: (
+        lambda s: (s, s.torque_residual))(evaluate(d, i)))
 
     every = np.arange(mean.size)
     d0, d1 = np.zeros_like(mean), np.full_like(mean, np.radians(1.0))
@@ -385,6 +390,8 @@ def torque_balanced_coaxial(pair: CoaxialPair, collective_mean, climb_ratio=0.0,
         near = np.flatnonzero(physical)[np.argmin(np.abs(mean[:, None] - mean[physical][None, :]), axis=1)]
         again = np.flatnonzero(fighting)
         start = d1[near][again]
+        if warm_start:    # the restart's evaluations start from the nearest physical point's last one
+            warm.adopt(again, near[again])
         part, d1_again, r1_again, stalled_again = _secant(torque, again, start, start + np.radians(0.5), tol,
                                                           max_iter)
         sol = _scatter(sol, again, part)
@@ -413,6 +420,77 @@ def torque_balanced_coaxial(pair: CoaxialPair, collective_mean, climb_ratio=0.0,
                                iterations=max_iter)
     return CoaxialBEMTSolution(pair, sol.upper, sol.lower, d1, r1, converged,
                                sol.upper_inflow_from_lower, sol.interference_change, failure)
+
+
+class _Recall:
+    """``torque(delta, idx, recall)`` of the balance, recalling evaluations at a delta already tried.
+
+    ``evaluate(delta, idx) -> CoaxialBEMTSolution``; a point marked in ``recall`` (its secant
+    step was clipped: the steps of a point that runs away return, 5 deg back, to an iterate
+    already tried) whose ``delta`` is within :data:`RECALL_TOL` of one it was evaluated at gets
+    that evaluation's solution instead of a new one (the same equations at the same delta).
+    Only clipped steps: near zero thrust an evaluation can depend on its start (a flat annulus
+    balance), and an unclipped step back to a delta already tried is re-evaluated as before.
+    """
+
+    def __init__(self, evaluate, n: int):
+        self._evaluate = evaluate
+        self._seen = [[] for _ in range(n)]       # per point: (delta, solution, row)
+
+    def __call__(self, delta, idx, recall=None):
+        delta = np.asarray(delta, float)
+        ask = np.zeros(idx.size, bool) if recall is None else recall
+        found = [next(((sol, row) for d, sol, row in self._seen[i] if abs(d - di) <= RECALL_TOL), None) if a
+                 else None for i, di, a in zip(idx, delta, ask)]
+        new = np.array([f is None for f in found], bool)
+        if new.all():
+            out = self._evaluate(delta, idx)
+            self._remember(delta, idx, out)
+            return out, out.torque_residual
+        pieces, order = [], []
+        if new.any():
+            part = self._evaluate(delta[new], idx[new])
+            self._remember(delta[new], idx[new], part)
+            pieces.append(part)
+            order.extend(np.flatnonzero(new))
+        for k in np.flatnonzero(~new):
+            sol, row = found[k]
+            pieces.append(_take(sol, np.array([row])))
+            order.append(k)
+        out = _take(_concatenate(pieces), np.argsort(np.array(order)))
+        return out, out.torque_residual
+
+    def _remember(self, delta, idx, sol):
+        for row, (i, d) in enumerate(zip(idx, delta)):
+            self._seen[i].append((float(d), sol, row))
+
+
+#: Differential collectives [rad] this close are the same iterate (:class:`_Recall`).
+RECALL_TOL = 1e-13
+
+
+def _take(sol, rows: np.ndarray):
+    """The points ``rows`` of a Coaxial or Axial BEMT solution."""
+    if isinstance(sol, CoaxialBEMTSolution):
+        arrays = ("differential_collective", "torque_residual", "converged", "upper_inflow_from_lower",
+                  "interference_change")
+        return replace(sol, upper=_take(sol.upper, rows), lower=_take(sol.lower, rows),
+                       **{k: np.asarray(getattr(sol, k))[rows] for k in arrays})
+    return replace(sol, **{f.name: np.asarray(getattr(sol, f.name))[rows]
+                           for f in fields(sol) if f.name not in ("x", "dx")})
+
+
+def _concatenate(sols):
+    """Coaxial or Axial BEMT solutions of several batches as one (points in the order given)."""
+    first = sols[0]
+    if isinstance(first, CoaxialBEMTSolution):
+        arrays = ("differential_collective", "torque_residual", "converged", "upper_inflow_from_lower",
+                  "interference_change")
+        return replace(first, upper=_concatenate([s.upper for s in sols]),
+                       lower=_concatenate([s.lower for s in sols]),
+                       **{k: np.concatenate([np.atleast_1d(getattr(s, k)) for s in sols]) for k in arrays})
+    return replace(first, **{f.name: np.concatenate([getattr(s, f.name) for s in sols])
+                             for f in fields(first) if f.name not in ("x", "dx")})
 
 
 class _Warm:
@@ -446,6 +524,13 @@ class _Warm:
         width = tuple(np.where(two[:, None], PREDICTION_FRACTION * np.abs(c) + PREDICTION_FLOOR, one)
                       for c in (change_u, change_l))
         return np.maximum(inflow, 0.0), (upper, lower), self.slope[idx], width
+
+    def adopt(self, idx, source):
+        """Points ``idx`` start over from the last evaluation of the points ``source`` (one evaluation known)."""
+        for arr in (self.delta, self.inflow, self.upper, self.lower):
+            arr[:, idx] = arr[0, source][None]
+        self.count[idx] = 1
+        self.slope[idx] = self.slope[source]
 
     def store(self, delta, idx, sol, slope):
         if self.upper is None:
@@ -511,10 +596,11 @@ def _secant(torque, idx, d0, d1, tol, max_iter):
         dr, dd = r1[active] - r0[active], d1[active] - d0[active]
         ok = (dr != 0.0) & (dd != 0.0)
         step = np.where(ok, -r1[active] * dd / np.where(ok, dr, 1.0), 0.0)
+        clipped = np.abs(step) > np.radians(5.0)
         step = np.clip(step, -np.radians(5.0), np.radians(5.0))
         d0[active], r0[active] = d1[active], r1[active]
         d1[active] = d1[active] + step
-        part, r = torque(d1[active], idx[active])
+        part, r = torque(d1[active], idx[active], clipped)
         sol = part if active.size == idx.size else _scatter(sol, active, part)
         r1[active] = r
         # an improvement by round-off only (a step back to a differential collective already tried,
