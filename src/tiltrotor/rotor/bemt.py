@@ -469,9 +469,14 @@ class _BladeSections:
         sec = section_forces(x, lam, self.pitch, 1.0, 1.0, self.speed_of_sound / r.tip_speed, r.airfoil,
                              lift_factor=lifting)
         loss = prandtl_loss(x, sec.phi, r.blades, r.root_cutout, self.prandtl, r.root_loss)
-        return _Sections(lam, sec.phi, sec.alpha, sec.cl, np.broadcast_to(sec.cd, lam.shape), sec.mach,
-                         np.broadcast_to(loss, lam.shape), sigma * sec.lift, sigma * sec.drag, sigma * sec.normal,
+        return _Sections(lam, sec.phi, sec.alpha, sec.cl, _full(sec.cd, lam.shape), sec.mach,
+                         _full(loss, lam.shape), sigma * sec.lift, sigma * sec.drag, sigma * sec.normal,
                          sigma * sec.inplane)
+
+
+def _full(array, shape):
+    """``array`` broadcast to ``shape`` (itself when it has that shape already)."""
+    return array if np.shape(array) == shape else np.broadcast_to(array, shape)
 
 
 def _solution(sec: _Sections, x, dx, theta0, lam_i, valid, turbulent) -> AxialBEMTSolution:

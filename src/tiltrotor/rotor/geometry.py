@@ -10,6 +10,7 @@ linear twist. Angles are radians.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Protocol
 
 import numpy as np
@@ -156,11 +157,19 @@ def radial_stations(root_cutout: float, n: int, spacing: str = "cosine") -> tupl
     x, dx : ndarray, shape (n,)
         Midpoints and widths (sum of dx = 1 - root_cutout).
     """
+    return _stations_of(float(root_cutout), int(n), spacing)
+
+
+@lru_cache(maxsize=64)
+def _stations_of(root_cutout: float, n: int, spacing: str) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`radial_stations`, computed once per grid (read-only arrays)."""
     s = np.linspace(0.0, 1.0, n + 1)
     if spacing == "cosine":
         s = 0.5 * (1.0 - np.cos(np.pi * s))
     edges = root_cutout + (1.0 - root_cutout) * s
-    return 0.5 * (edges[1:] + edges[:-1]), np.diff(edges)
+    x, dx = 0.5 * (edges[1:] + edges[:-1]), np.diff(edges)
+    x.flags.writeable = dx.flags.writeable = False
+    return x, dx
 
 
 @dataclass(frozen=True)
