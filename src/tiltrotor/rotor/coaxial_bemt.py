@@ -28,7 +28,12 @@ those of the plain evaluation; each evaluation of a point only starts closer:
 from the extrapolation, in the differential collective, of the point's last
 two evaluations (interference inflow and both rotors' induced inflows), with a
 Newton step on the fixed point's last slope and annulus brackets sized by the
-change of each rotor's inflow (``warm_start``; docs/speed.md).
+change the extrapolation predicts; from the third pass of the fixed point each
+rotor's inflow is extrapolated in the upper-disk inflow. A clipped secant step
+that returns to a differential collective the point was evaluated at (a point
+that runs away) recalls that evaluation (``warm_start``; docs/speed.md). The
+passes solve only the annulus roots; each point's sections are evaluated once,
+at its last pass.
 
 C_Qu - C_Ql = 0 can have a second root on which the rotors fight: one rotor
 pushes against the other (e.g. upper -44 kN, lower +41 kN for a net -4 kN),
@@ -161,8 +166,9 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
     ``slope0`` (n_points,), optional: d(residual)/d(inflow) of the interference fixed point
     (residual = lower rotor's inflow at the upper disk minus the inflow assumed), e.g. from a
     nearby point's last passes; the first pass then takes a Newton step with it instead of a
-    plain substitution. ``initial_width`` (n_points,): half-width of the first pass's brackets about
-    ``initial``; ``sized`` False: the later passes' brackets of the fixed half-width bemt.GUESS_WIDTH.
+    plain substitution. ``initial_width`` (n_points,), or a pair (upper, lower) of half-widths
+    broadcasting to (n_points, n_elements): the first pass's brackets about ``initial``; ``sized``
+    False: the later passes' brackets of the fixed half-width bemt.GUESS_WIDTH (the reference path).
     Returns (solution, slope), slope NaN where no secant slope was formed.
     """
     up, lo = pair.upper, pair.lower
@@ -235,8 +241,6 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
             break
         resid = _lower_induced_at_upper(sub_l, x_l, dx_l, pair) - inflow[act]
         change[act] = np.abs(resid)
-        if _TRACE is not None:
-            _TRACE.append((k, act.copy(), resid.copy(), start_u, sub_u, start_l, sub_l))
         going = np.abs(resid) >= interference_tol if passes is None else np.ones(act.size, bool)
         if not going.any():
             break
@@ -262,8 +266,6 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
                                upper.torque_coefficient - _lower_torque_on_upper(lower, pair),
                                change < max(interference_tol, 1e-10), inflow, change), slope_out
 
-
-_TRACE = None
 
 #: Bracket half-width of the extrapolated induced inflows (third pass on): this fraction of the change
 #: the extrapolation predicts, plus EXTRAPOLATION_FLOOR (about the roots' accuracy, 1.7e-13).
@@ -516,7 +518,6 @@ class _Warm:
         lower = self.lower[0, idx] + w[:, None] * (self.lower[0, idx] - self.lower[1, idx])
         change_u = w[:, None] * (self.upper[0, idx] - self.upper[1, idx])
         change_l = w[:, None] * (self.lower[0, idx] - self.lower[1, idx])
-        self.last = (two, change_u, change_l, np.abs(delta - d1))
         # bracket half-width about the guess: about an extrapolation PREDICTION_FRACTION of the change
         # it predicts plus PREDICTION_FLOOR; without one GUESS_WIDTH plus, as each rotor's collective
         # has moved by |delta - d1|/2 and an annulus's lambda_i by less than x times that, 0.75 |delta - d1|
