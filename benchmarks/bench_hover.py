@@ -8,12 +8,22 @@ inflow solved by the bracketed ITP root solve and, as the baseline in the same r
 52-halving bisection it replaced; and the download study's grid of the coaxial tiltrotor
 (0.75R collective -4..30 deg: points that cannot balance, which the balance now stops early);
 the torque balance's warm-started evaluations against its reference path (warm_start=False).
-Run:  python benchmarks/bench_hover.py [--quick]
+With ``--before SRC`` (the ``src`` folder of another checkout, e.g. ``git archive`` of the code
+before a change): both coaxial cases timed in child processes, that tree's and this one's in
+turn in the same run (process CPU and wall time, median), their ratio and the agreement of the
+answers.
+Run:  python benchmarks/bench_hover.py [--quick] [--before OLD_SRC]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
 
 import numpy as np
 from scipy.optimize import brentq
@@ -56,8 +66,11 @@ def scalar_baseline(rotor, collectives, elements=50):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats (CI)")
+    parser.add_argument("--before", type=Path, default=None, help="another src/ folder timed as the baseline")
     args = parser.parse_args()
     repeats = 3 if args.quick else 9
+    if args.before is not None:
+        _before_and_after(args.before, repeats)
     aircraft = load_aircraft("harrington-rotor1", ["numerics.radial_elements=50"])
     rotor = aircraft.rotor("upper")
     theta = np.radians(np.linspace(0.0, 12.0, 100))
@@ -112,6 +125,72 @@ def main() -> None:
     print(f"  coaxial pair, warm-started           {wide * 1e3:8.3f} ms/point   (goal <= 2 ms)")
     print(f"  coaxial pair, reference path         {wide_ref * 1e3:8.3f} ms/point   ratio {wide / wide_ref:.2f}")
     _agreement(sol, torque_balanced_coaxial(tr.coaxial, grid, warm_start=False, **opts))
+
+
+_CHILD = """
+import json, sys, time
+import numpy as np
+from tiltrotor.analysis.download import _wide_collectives
+from tiltrotor.models import load_aircraft
+from tiltrotor.rotor.coaxial_bemt import torque_balanced_coaxial
+repeats, out = int(sys.argv[1]), sys.argv[2]
+h = load_aircraft("harrington-rotor1", ["numerics.radial_elements=50"])
+tr = load_aircraft("coaxial-tiltrotor")
+cases = {"harrington": (h.coaxial, np.radians(np.linspace(0.0, 12.0, 100)), {"elements": 50}),
+         "download": (tr.coaxial, _wide_collectives(tr.coaxial.upper),
+                      {"elements": tr.radial_elements, "spacing": tr.radial_spacing})}
+times, arrays = {}, {}
+for name, (pair, mean, opts) in cases.items():
+    sol = torque_balanced_coaxial(pair, mean, **opts)
+    cpu, wall = [], []
+    for _ in range(repeats):
+        c, w = time.process_time(), time.perf_counter()
+        torque_balanced_coaxial(pair, mean, **opts)
+        cpu.append(time.process_time() - c)
+        wall.append(time.perf_counter() - w)
+    times[name] = (float(np.median(cpu)) / mean.size, float(np.median(wall)) / mean.size)
+    arrays.update({name + "_T": sol.thrust_coefficient, name + "_P": sol.power_coefficient,
+                   name + "_d": sol.differential_collective, name + "_c": sol.converged,
+                   name + "_f": np.array([str(f) for f in sol.failure])})
+np.savez(out, **arrays)
+print(json.dumps(times))
+"""
+
+
+def _child(src: Path, repeats: int, out: str) -> dict:
+    """Time both coaxial cases with the ``tiltrotor`` of ``src`` in a fresh process."""
+    env = {**os.environ, "PYTHONPATH": str(src.resolve())}
+    run = subprocess.run([sys.executable, "-c", _CHILD, str(repeats), out], env=env, check=True,
+                         capture_output=True, text=True)
+    return json.loads(run.stdout.strip().splitlines()[-1])
+
+
+def _before_and_after(before: Path, repeats: int) -> None:
+    """The coaxial cases with another source tree and with this one, alternately, in the same run."""
+    now = Path(__file__).resolve().parents[1] / "src"
+    with tempfile.TemporaryDirectory() as tmp:
+        runs = {"before": [], "now": []}
+        for _ in range(2):                  # alternate, so that both see the same load
+            for label, src in (("before", before), ("now", now)):
+                runs[label].append(_child(src, repeats, f"{tmp}/{label}.npz"))
+        old, new = np.load(f"{tmp}/before.npz"), np.load(f"{tmp}/now.npz")
+        print(f"coaxial pair, {before} (before) against this tree (now), child processes in turn, same run")
+        print("  (process CPU time per point, median of the repeats, best of two runs; wall in brackets)")
+        for name in ("harrington", "download"):
+            b = min(r[name][0] for r in runs["before"]), min(r[name][1] for r in runs["before"])
+            a = min(r[name][0] for r in runs["now"]), min(r[name][1] for r in runs["now"])
+            print(f"  {name:10s}  before {b[0] * 1e3:6.3f} ({b[1] * 1e3:6.3f}) ms/pt   now {a[0] * 1e3:6.3f} "
+                  f"({a[1] * 1e3:6.3f}) ms/pt   ratio now/before {a[0] / b[0]:.2f} ({a[1] / b[1]:.2f})   "
+                  f"(goal <= 2 ms)")
+            ok = old[name + "_c"] & new[name + "_c"]
+            big = ok & (np.abs(old[name + "_T"]) > 1e-6)
+            dt = np.max(np.abs(new[name + "_T"][big] / old[name + "_T"][big] - 1), initial=0.0)
+            dp = np.max(np.abs(new[name + "_P"][ok] / old[name + "_P"][ok] - 1), initial=0.0)
+            dd = np.degrees(np.max(np.abs(new[name + "_d"] - old[name + "_d"])[ok], initial=0.0))
+            same = (np.array_equal(old[name + "_c"], new[name + "_c"])
+                    and np.array_equal(old[name + "_f"], new[name + "_f"]))
+            print(f"              agreement with before: C_T {dt:.1e}, C_P {dp:.1e} relative, delta {dd:.1e} deg; "
+                  f"same points balanced and failure reasons: {same}")
 
 
 def _agreement(new, ref):
