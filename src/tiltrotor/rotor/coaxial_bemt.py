@@ -298,9 +298,21 @@ def _upper_wake_at_lower(induced: np.ndarray, x_upper: np.ndarray, pair: Coaxial
     up, lo = pair.upper, pair.lower
     x_up = x_lower * np.sqrt(f) * lo.radius / up.radius      # upper station feeding each lower station
     inside = x_up <= 1.0
-    wake = np.stack([np.interp(x_up, x_upper, row) for row in induced])
+    wake = _interp_rows(x_up, x_upper, induced)
     wake = np.maximum(wake, 0.0) * f * up.tip_speed / lo.tip_speed
     return np.where(inside, wake, 0.0)
+
+
+def _interp_rows(x, xp, fp):
+    """``np.interp(x, xp, row)`` for every row of ``fp`` (n_rows, n_xp) at once (its formula, ends held)."""
+    j = np.searchsorted(xp, x, side="right") - 1
+    inner = (j >= 0) & (j < xp.size - 1)
+    jj = np.clip(j, 0, xp.size - 2)
+    slope = (fp[:, jj + 1] - fp[:, jj]) / (xp[jj + 1] - xp[jj])
+    out = slope * (x - xp[jj]) + fp[:, jj]
+    at_node = inner & (x == xp[jj])
+    out = np.where(at_node, fp[:, jj], out)
+    return np.where(inner, out, np.where(j < 0, fp[:, :1], fp[:, -1:]))
 
 
 def _lower_induced_at_upper(induced: np.ndarray, x: np.ndarray, dx: np.ndarray, pair: CoaxialPair) -> np.ndarray:
