@@ -323,18 +323,18 @@ class _Residual:
         self._flat = None
 
     def __call__(self, lam_i):
-        sec = self.blade.evaluate(self.ext + lam_i)
-        return sec.thrust_gradient - 4.0 * sec.loss * self.blade.x * momentum_flux(lam_i, self.ext)
+        thrust, loss = self.blade.thrust_and_loss(self.ext + lam_i)
+        return thrust - 4.0 * loss * self.blade.x * momentum_flux(lam_i, self.ext)
 
     def at(self, lam_i, index):
         if self._flat is None:
             b, shape = self.blade, self.ext.shape
             self._flat = tuple(np.broadcast_to(v, shape).ravel() for v in
-                               (b.x, b.pitch, b.rotor.local_solidity(b.x), self.ext))
-        x, pitch, sigma, ext = (v[index] for v in self._flat)
-        sub = replace(self.blade, x=x, pitch=pitch, sigma=sigma)
-        sec = sub.evaluate(ext + lam_i)
-        return sec.thrust_gradient - 4.0 * sec.loss * x * momentum_flux(lam_i, ext)
+                               (b.x, b.pitch, b.rotor.local_solidity(b.x), b.lifting(), self.ext))
+        x, pitch, sigma, lifting, ext = (v[index] for v in self._flat)
+        sub = replace(self.blade, x=x, pitch=pitch, sigma=sigma, lift_weight=lifting)
+        thrust, loss = sub.thrust_and_loss(ext + lam_i)
+        return thrust - 4.0 * loss * x * momentum_flux(lam_i, ext)
 
 
 def solve_axial_bet(
@@ -439,6 +439,25 @@ class _BladeSections:
     prandtl: bool
     lift_end: float | np.ndarray = 1.0
     sigma: np.ndarray | None = None     # local solidity at ``x`` (default: the rotor's, computed)
+    lift_weight: np.ndarray | None = None   # :meth:`lifting` at ``x`` (default: computed)
+
+    def lifting(self) -> np.ndarray:
+        """1 at the stations that lift (inboard of a tip-loss radius), 0 elsewhere."""
+        if self.lift_weight is not None:
+            return self.lift_weight
+        end = float(self.rotor.tip_loss) if isinstance(self.rotor.tip_loss, float) else self.lift_end
+        return np.where(self.x <= end, 1.0, 0.0)
+
+    def thrust_and_loss(self, lam):
+        """dC_T/dx and the loss factor F of :meth:`evaluate` at ``lam`` (its operations, nothing else)."""
+        if self.small_angle:
+            sec = self.evaluate(lam)
+            return sec.thrust_gradient, sec.loss
+        r, x = self.rotor, self.x
+        sigma = r.local_solidity(x) if self.sigma is None else self.sigma
+        sec = section_forces(x, lam, self.pitch, 1.0, 1.0, self.speed_of_sound / r.tip_speed, r.airfoil,
+                             lift_factor=self.lifting())
+        return sigma * sec.normal, prandtl_loss(x, sec.phi, r.blades, r.root_cutout, self.prandtl, r.root_loss)
 
     def evaluate(self, lam) -> _Sections:
         """Sections at the inflow ratio ``lam`` (velocities over Omega R, so chord -> local solidity).
@@ -450,8 +469,7 @@ class _BladeSections:
         (phi = lambda / x, U^2 = x^2; Leishman eq. 3.47 ff.) for verification.
         """
         r, x = self.rotor, self.x
-        end = float(r.tip_loss) if isinstance(r.tip_loss, float) else self.lift_end
-        lifting = np.where(x <= end, 1.0, 0.0)
+        lifting = self.lifting()
         sigma = r.local_solidity(x) if self.sigma is None else self.sigma
         if self.small_angle:
             phi = lam / x
