@@ -194,7 +194,9 @@ def solve_axial_bemt(
         A guess of the induced inflow lambda_i (a previous solution nearby: the
         coaxial fixed point's last pass). Where lambda_i -/+ :data:`GUESS_WIDTH`
         brackets the root that narrower bracket is solved (fewer evaluations,
-        the same root to the same accuracy); elsewhere the full one.
+        the same root to the same accuracy); elsewhere a bracket about the secant
+        root of its two ends (:func:`_rebracket`), the full one's end on a side
+        no evaluated point lies.
     initial_width : float or array_like, optional
         Half-width of that bracket about ``initial`` (broadcast to (n_points,
         n_elements), e.g. (n_points, 1)); default :data:`GUESS_WIDTH`. A width
