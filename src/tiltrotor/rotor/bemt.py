@@ -24,7 +24,7 @@ C_Q = Q/(rho pi R^2 (Omega R)^2 R) = C_P.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -138,10 +138,11 @@ def prandtl_loss(x, phi, blades: int, root_cutout: float, tip: bool = True, root
         x_0 [-].
     """
     s = np.maximum(np.abs(np.sin(phi)), 1e-9)
-    loss = np.ones(np.broadcast(x, phi).shape)
-    if tip:
+    if tip:                  # (2/pi) arccos(...): as 1 * (2/pi) * arccos(...), bit for bit
         f = 0.5 * blades * (1.0 - x) / (x * s)
-        loss = loss * (2.0 / np.pi) * np.arccos(np.exp(-np.minimum(f, 50.0)))
+        loss = (2.0 / np.pi) * np.arccos(np.exp(-np.minimum(f, 50.0)))
+    else:
+        loss = np.ones(np.broadcast(x, phi).shape)
     if root and root_cutout > 0.0:
         f = 0.5 * blades * (x - root_cutout) / (root_cutout * s)
         loss = loss * (2.0 / np.pi) * np.arccos(np.exp(-np.minimum(f, 50.0)))
@@ -193,7 +194,9 @@ def solve_axial_bemt(
         A guess of the induced inflow lambda_i (a previous solution nearby: the
         coaxial fixed point's last pass). Where lambda_i -/+ :data:`GUESS_WIDTH`
         brackets the root that narrower bracket is solved (fewer evaluations,
-        the same root to the same accuracy); elsewhere the full one.
+        the same root to the same accuracy); elsewhere a bracket about the secant
+        root of its two ends (:func:`_rebracket`), the full one's end on a side
+        no evaluated point lies.
     initial_width : float or array_like, optional
         Half-width of that bracket about ``initial`` (broadcast to (n_points,
         n_elements), e.g. (n_points, 1)); default :data:`GUESS_WIDTH`. A width
@@ -209,14 +212,32 @@ def solve_axial_bemt(
     -------
     AxialBEMTSolution
     """
+    theta0, x, dx, ext, blade, lam_i, bracketed = annulus_roots(
+        rotor, collective, climb_ratio, external_inflow, elements=elements, spacing=spacing,
+        speed_of_sound=speed_of_sound, small_angle=small_angle, tip_loss=tip_loss, iterations=iterations,
+        initial=initial, initial_width=initial_width, root_method=root_method)
+    return _solution(blade.evaluate(ext + lam_i), x, dx, theta0, lam_i, bracketed, lam_i < -0.5 * ext)
+
+
+def annulus_roots(rotor: Rotor, collective, climb_ratio=0.0, external_inflow=None, *, elements: int = 50,
+                  spacing: str = "cosine", speed_of_sound: float = 340.294, small_angle: bool = False,
+                  tip_loss: bool | None = None, iterations: int = 52, initial=None, initial_width=None,
+                  root_method: str = "itp"):
+    """The annulus roots of :func:`solve_axial_bemt` without its final section evaluation.
+
+    Arguments as :func:`solve_axial_bemt`. For a caller that needs only the induced inflow of
+    most solves (the coaxial fixed point's passes) and forms the solution of the last one with
+    :func:`solution_at`.
+
+    Returns
+    -------
+    theta0 (n_points, 1), x, dx (n_elements,), ext (n_points, n_elements), blade sections,
+    induced inflow lambda_i and bracketed (n_points, n_elements)
+    """
     theta0, x, dx, ext = _setup(rotor, collective, climb_ratio, external_inflow, elements, spacing)
     blade = _BladeSections(rotor, x, theta0 + rotor.twist(x), speed_of_sound, small_angle,
                            rotor.tip_loss == "prandtl" if tip_loss is None else tip_loss)
-
-    def residual(lam_i):
-        sec = blade.evaluate(ext + lam_i)
-        return sec.thrust_gradient - 4.0 * sec.loss * x * momentum_flux(lam_i, ext)
-
+    residual = _Residual(blade, ext)
     lo = LAMBDA_MIN - 0.5 * ext
     hi = np.full_like(lo, LAMBDA_MAX)
     xtol = (hi - lo) * 2.0**-iterations
@@ -226,16 +247,96 @@ def solve_axial_bemt(
         half = GUESS_WIDTH if initial_width is None else np.asarray(initial_width, float)
         g_lo = np.clip(guess - half, lo, hi)
         g_hi = np.clip(guess + half, lo, hi)
-        r_lo, r_hi = residual(g_lo), residual(g_hi)
-        narrow = (r_lo >= 0.0) & (r_hi <= 0.0)
-        if not narrow.all():       # the full bracket where the guess does not bracket the root
-            r_lo, r_hi = np.where(narrow, r_lo, residual(lo)), np.where(narrow, r_hi, residual(hi))
-        lo, hi, f_lo, f_hi = np.where(narrow, g_lo, lo), np.where(narrow, g_hi, hi), r_lo, r_hi
+        r_lo, r_hi = residual(np.stack((g_lo, g_hi)))       # both ends in one evaluation
+        miss = np.flatnonzero(~((r_lo >= 0.0) & (r_hi <= 0.0)))
+        if miss.size:              # where the guess does not bracket the root: a bracket near it
+            _rebracket(residual, miss, lo, hi, g_lo, g_hi, r_lo, r_hi)
+        lo, hi, f_lo, f_hi = g_lo, g_hi, r_lo, r_hi
     if initial is not None and root_method == "anderson-bjorck":
         lam_i, bracketed, _ = anderson_bjorck_root(residual, lo, hi, xtol, f_lo, f_hi)
     else:
         lam_i, bracketed, _ = itp_root(residual, lo, hi, xtol, f_lo, f_hi)
-    return _solution(blade.evaluate(ext + lam_i), x, dx, theta0, lam_i, bracketed, lam_i < -0.5 * ext)
+    return theta0, x, dx, ext, blade, lam_i, bracketed
+
+
+def _rebracket(residual, miss, lo, hi, a, b, fa, fb) -> None:
+    """Brackets, in place in ``a``, ``b`` (residuals ``fa``, ``fb``), of the annuli ``miss`` whose guess missed.
+
+    The residual falls through its root, so of the points evaluated the highest with a residual
+    >= 0 and the next one above it with a residual <= 0 bracket it: the guess's two ends, and
+    two about their secant's root (half-width that of the guess bracket plus a tenth of the
+    secant's step), then the full bracket's end (``lo``, ``hi``) on a side where none of them
+    lies. The root of a bracket is its own, so only the evaluations a miss costs depend on this.
+    """
+    flat = (a.reshape(-1), b.reshape(-1), fa.reshape(-1), fb.reshape(-1))
+    ga, gb, ra, rb = (v[miss] for v in flat)
+    full_lo, full_hi = lo.reshape(-1)[miss], hi.reshape(-1)[miss]
+    dr, dg = rb - ra, gb - ga
+    secant = (dr < 0.0) & (dg > 0.0)
+    mid = 0.5 * (ga + gb)
+    root = np.where(secant, ga - ra * dg / np.where(secant, dr, -1.0), mid)
+    half = 0.5 * dg + 0.1 * np.abs(root - mid)
+    c_lo = np.clip(root - half, full_lo, full_hi)
+    c_hi = np.clip(root + half, full_lo, full_hi)
+    r_c = residual.at(np.concatenate((c_lo, c_hi)), np.concatenate((miss, miss)))
+    points, res = np.stack((ga, gb, c_lo, c_hi)), np.stack((ra, rb, r_c[:miss.size], r_c[miss.size:]))
+    cols = np.arange(miss.size)
+    below = np.where(res >= 0.0, points, -np.inf)
+    k = np.argmax(below, axis=0)
+    new_a, new_fa = below[k, cols], res[k, cols]
+    above = np.where((res <= 0.0) & (points >= new_a), points, np.inf)
+    k = np.argmin(above, axis=0)
+    new_b, new_fb = above[k, cols], res[k, cols]
+    need_a, need_b = np.flatnonzero(~np.isfinite(new_a)), np.flatnonzero(~np.isfinite(new_b))
+    if need_a.size or need_b.size:     # the full bracket's end on the side no point lies
+        new_a[need_a], new_b[need_b] = full_lo[need_a], full_hi[need_b]
+        r_end = residual.at(np.concatenate((new_a[need_a], new_b[need_b])),
+                            np.concatenate((miss[need_a], miss[need_b])))
+        new_fa[need_a], new_fb[need_b] = r_end[:need_a.size], r_end[need_a.size:]
+    for v, new in zip(flat, (new_a, new_b, new_fa, new_fb)):
+        v[miss] = new
+
+
+def solution_at(rotor: Rotor, collective, climb_ratio, external_inflow, induced, valid, *, elements: int = 50,
+                spacing: str = "cosine", speed_of_sound: float = 340.294, small_angle: bool = False,
+                tip_loss: bool | None = None, **_root_options) -> AxialBEMTSolution:
+    """The :class:`AxialBEMTSolution` at given induced inflows (roots from :func:`annulus_roots`).
+
+    The same section evaluation as the end of :func:`solve_axial_bemt` (the arguments as there;
+    the root solve's options are ignored), for rows collected from several :func:`annulus_roots`
+    calls. ``valid``: their ``bracketed``.
+    """
+    theta0, x, dx, ext = _setup(rotor, collective, climb_ratio, external_inflow, elements, spacing)
+    blade = _BladeSections(rotor, x, theta0 + rotor.twist(x), speed_of_sound, small_angle,
+                           rotor.tip_loss == "prandtl" if tip_loss is None else tip_loss)
+    lam_i = np.asarray(induced, float)
+    return _solution(blade.evaluate(ext + lam_i), x, dx, theta0, lam_i, valid, lam_i < -0.5 * ext)
+
+
+class _Residual:
+    """The annulus balance g(lambda_i) = dC_T/dx - 4 F x lambda_i |lambda| of one batch (module docstring).
+
+    Called on arrays broadcasting with the batch (n_points, n_elements); ``at(lam_i, index)``
+    evaluates only the flat indices ``index`` of the batch (the root solves' unconverged elements).
+    """
+
+    def __init__(self, blade, ext):
+        self.blade, self.ext = blade, ext
+        self._flat = None
+
+    def __call__(self, lam_i):
+        thrust, loss = self.blade.thrust_and_loss(self.ext + lam_i)
+        return thrust - 4.0 * loss * self.blade.x * momentum_flux(lam_i, self.ext)
+
+    def at(self, lam_i, index):
+        if self._flat is None:
+            b, shape = self.blade, self.ext.shape
+            self._flat = tuple(np.broadcast_to(v, shape).ravel() for v in
+                               (b.x, b.pitch, b.rotor.local_solidity(b.x), b.lifting(), self.ext))
+        x, pitch, sigma, lifting, ext = (v[index] for v in self._flat)
+        sub = replace(self.blade, x=x, pitch=pitch, sigma=sigma, lift_weight=lifting)
+        thrust, loss = sub.thrust_and_loss(ext + lam_i)
+        return thrust - 4.0 * loss * x * momentum_flux(lam_i, ext)
 
 
 def solve_axial_bet(
@@ -339,6 +440,26 @@ class _BladeSections:
     small_angle: bool
     prandtl: bool
     lift_end: float | np.ndarray = 1.0
+    sigma: np.ndarray | None = None     # local solidity at ``x`` (default: the rotor's, computed)
+    lift_weight: np.ndarray | None = None   # :meth:`lifting` at ``x`` (default: computed)
+
+    def lifting(self) -> np.ndarray:
+        """1 at the stations that lift (inboard of a tip-loss radius), 0 elsewhere."""
+        if self.lift_weight is not None:
+            return self.lift_weight
+        end = float(self.rotor.tip_loss) if isinstance(self.rotor.tip_loss, float) else self.lift_end
+        return np.where(self.x <= end, 1.0, 0.0)
+
+    def thrust_and_loss(self, lam):
+        """dC_T/dx and the loss factor F of :meth:`evaluate` at ``lam`` (its operations, nothing else)."""
+        if self.small_angle:
+            sec = self.evaluate(lam)
+            return sec.thrust_gradient, sec.loss
+        r, x = self.rotor, self.x
+        sigma = r.local_solidity(x) if self.sigma is None else self.sigma
+        sec = section_forces(x, lam, self.pitch, 1.0, 1.0, self.speed_of_sound / r.tip_speed, r.airfoil,
+                             lift_factor=self.lifting())
+        return sigma * sec.normal, prandtl_loss(x, sec.phi, r.blades, r.root_cutout, self.prandtl, r.root_loss)
 
     def evaluate(self, lam) -> _Sections:
         """Sections at the inflow ratio ``lam`` (velocities over Omega R, so chord -> local solidity).
@@ -350,9 +471,8 @@ class _BladeSections:
         (phi = lambda / x, U^2 = x^2; Leishman eq. 3.47 ff.) for verification.
         """
         r, x = self.rotor, self.x
-        end = float(r.tip_loss) if isinstance(r.tip_loss, float) else self.lift_end
-        lifting = np.where(x <= end, 1.0, 0.0)
-        sigma = r.local_solidity(x)
+        lifting = self.lifting()
+        sigma = r.local_solidity(x) if self.sigma is None else self.sigma
         if self.small_angle:
             phi = lam / x
             u2, cphi, sphi = np.broadcast_to(x * x, lam.shape), np.ones_like(lam), phi
@@ -369,9 +489,14 @@ class _BladeSections:
         sec = section_forces(x, lam, self.pitch, 1.0, 1.0, self.speed_of_sound / r.tip_speed, r.airfoil,
                              lift_factor=lifting)
         loss = prandtl_loss(x, sec.phi, r.blades, r.root_cutout, self.prandtl, r.root_loss)
-        return _Sections(lam, sec.phi, sec.alpha, sec.cl, np.broadcast_to(sec.cd, lam.shape), sec.mach,
-                         np.broadcast_to(loss, lam.shape), sigma * sec.lift, sigma * sec.drag, sigma * sec.normal,
+        return _Sections(lam, sec.phi, sec.alpha, sec.cl, _full(sec.cd, lam.shape), sec.mach,
+                         _full(loss, lam.shape), sigma * sec.lift, sigma * sec.drag, sigma * sec.normal,
                          sigma * sec.inplane)
+
+
+def _full(array, shape):
+    """``array`` broadcast to ``shape`` (itself when it has that shape already)."""
+    return array if np.shape(array) == shape else np.broadcast_to(array, shape)
 
 
 def _solution(sec: _Sections, x, dx, theta0, lam_i, valid, turbulent) -> AxialBEMTSolution:

@@ -28,7 +28,12 @@ those of the plain evaluation; each evaluation of a point only starts closer:
 from the extrapolation, in the differential collective, of the point's last
 two evaluations (interference inflow and both rotors' induced inflows), with a
 Newton step on the fixed point's last slope and annulus brackets sized by the
-change of each rotor's inflow (``warm_start``; docs/speed.md).
+change the extrapolation predicts; from the third pass of the fixed point each
+rotor's inflow is extrapolated in the upper-disk inflow. A clipped secant step
+that returns to a differential collective the point was evaluated at (a point
+that runs away) recalls that evaluation (``warm_start``; docs/speed.md). The
+passes solve only the annulus roots; each point's sections are evaluated once,
+at its last pass.
 
 C_Qu - C_Ql = 0 can have a second root on which the rotors fight: one rotor
 pushes against the other (e.g. upper -44 kN, lower +41 kN for a net -4 kN),
@@ -54,7 +59,7 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 
 from tiltrotor.errors import ConvergenceError
-from tiltrotor.rotor.bemt import GUESS_WIDTH, AxialBEMTSolution, solve_axial_bemt
+from tiltrotor.rotor.bemt import GUESS_WIDTH, AxialBEMTSolution, annulus_roots, solution_at
 from tiltrotor.rotor.geometry import CoaxialPair, radial_stations
 
 #: Bracket of a fixed-point pass's annulus solves about the previous pass's induced inflow: half-width
@@ -62,6 +67,10 @@ from tiltrotor.rotor.geometry import CoaxialPair, radial_stations
 #: does not bracket the root the full bracket is solved: the width changes the cost, not the root.
 WIDTH_FACTOR = 1.5
 WIDTH_FLOOR = 1e-9
+#: Bracket half-width of the first pass's annulus solves about the extrapolation of a point's last two
+#: evaluations: this fraction of the change it predicts plus PREDICTION_FLOOR.
+PREDICTION_FRACTION = 0.3
+PREDICTION_FLOOR = 1e-9
 #: Accuracy of the torque balance's annulus roots, as that many halvings of the full bracket
 #: (1.7e-13 in lambda_i, below the interference fixed point's 1e-12).
 ROOT_HALVINGS = 44
@@ -157,8 +166,9 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
     ``slope0`` (n_points,), optional: d(residual)/d(inflow) of the interference fixed point
     (residual = lower rotor's inflow at the upper disk minus the inflow assumed), e.g. from a
     nearby point's last passes; the first pass then takes a Newton step with it instead of a
-    plain substitution. ``initial_width`` (n_points,): half-width of the first pass's brackets about
-    ``initial``; ``sized`` False: the later passes' brackets of the fixed half-width bemt.GUESS_WIDTH.
+    plain substitution. ``initial_width`` (n_points,), or a pair (upper, lower) of half-widths
+    broadcasting to (n_points, n_elements): the first pass's brackets about ``initial``; ``sized``
+    False: the later passes' brackets of the fixed half-width bemt.GUESS_WIDTH (the reference path).
     Returns (solution, slope), slope NaN where no secant slope was formed.
     """
     up, lo = pair.upper, pair.lower
@@ -176,39 +186,60 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
     prev_inflow, prev_resid = np.zeros(n), np.zeros(n)  # previous pass, for the secant (Aitken) step
     slope_out = np.full(n, np.nan)
     known = None if slope0 is None else np.asarray(slope0, float)
-    upper = lower = None
-    wake_before, used = None, np.zeros(n)     # the last pass's upper wake at the lower rotor, inflow at the upper
+    # each point's last pass: both rotors' induced inflows and bracketing, the upper wake at the
+    # lower rotor and the inflow assumed at the upper disk (the solutions are formed from them at the end)
+    lam_u = lam_l = ok_u = ok_l = None
+    wake_before, used = None, np.zeros(n)
     guess_u, guess_l = (None, None) if initial is None else initial
-    width0 = None if initial_width is None else np.broadcast_to(np.asarray(initial_width, float), (n,))
+    if initial_width is None or isinstance(initial_width, tuple):
+        width0 = initial_width
+    else:
+        width0 = (np.broadcast_to(np.asarray(initial_width, float), (n,))[:, None],) * 2
     act = np.arange(n)              # the points still iterating; a converged point keeps its last pass
     for k in range(limit):
         # each pass starts its annulus solves from the previous pass's induced inflows, in a bracket
         # of half-width a little over the change of the inflow each rotor sees (an annulus's induced
         # inflow moves by less than its external inflow does: d lambda_i / d lambda_ext in (-1, 0))
-        if upper is None:
-            width_u = None if guess_u is None or width0 is None else width0[act, None]
-            width_l = width_u
+        first = lam_u is None
+        start_u = start_l = None
+        if first:
+            width_u, width_l = (None, None) if guess_u is None or width0 is None else (w[act] for w in width0)
+            start_u = None if guess_u is None else guess_u[act]
+            start_l = None if guess_l is None else guess_l[act]
+        elif sized and k > 1:
+            # from the third pass each rotor's induced inflow is extrapolated linearly in the inflow
+            # assumed at the upper disk, from the last two passes, in a bracket of a fraction of the
+            # change predicted (the fixed point's steps fall superlinearly, the extrapolation's
+            # error with the product of the last two)
+            start_u, width_u, start_l, width_l = _extrapolate(inflow[act], used[act], before_used[act],
+                                                              (lam_u[act], before_u[act]),
+                                                              (lam_l[act], before_l[act]))
         else:
             width_u = (WIDTH_FACTOR * np.abs(inflow[act] - used[act]) + WIDTH_FLOOR)[:, None] if sized else None
-        sub_u = solve_axial_bemt(up, theta_u[act], climb_u[act], external_inflow=inflow[act, None],
-                                 initial=(None if guess_u is None else guess_u[act]) if upper is None
-                                 else upper.induced[act], initial_width=width_u, **bemt_options)
-        wake = _upper_wake_at_lower(sub_u, pair, x_lower)
-        if upper is not None:
+        _, x_u, _, _, _, sub_u, val_u = annulus_roots(
+            up, theta_u[act], climb_u[act], inflow[act, None],
+            initial=lam_u[act] if start_u is None and not first else start_u,
+            initial_width=width_u, **bemt_options)
+        wake = _upper_wake_at_lower(sub_u, x_u, pair, x_lower)
+        if not first and start_l is None:
             width_l = ((WIDTH_FACTOR * np.max(np.abs(wake - wake_before[act]), axis=1) + WIDTH_FLOOR)[:, None]
                        if sized else None)
-        sub_l = solve_axial_bemt(lo, theta_l[act], climb_l[act], external_inflow=wake,
-                                 initial=(None if guess_l is None else guess_l[act]) if lower is None
-                                 else lower.induced[act], initial_width=width_l, **bemt_options)
-        if wake_before is None:
+        _, x_l, dx_l, _, _, sub_l, val_l = annulus_roots(
+            lo, theta_l[act], climb_l[act], wake,
+            initial=lam_l[act] if start_l is None and not first else start_l,
+            initial_width=width_l, **bemt_options)
+        if sized and not first:
+            before_u[act], before_l[act], before_used[act] = lam_u[act], lam_l[act], used[act]
+        if first:
             wake_before = np.zeros((n, wake.shape[1]))
+            lam_u, ok_u = np.zeros((n, sub_u.shape[1])), np.zeros((n, sub_u.shape[1]), bool)
+            lam_l, ok_l = np.zeros((n, sub_l.shape[1])), np.zeros((n, sub_l.shape[1]), bool)
+            before_u, before_l, before_used = np.zeros_like(lam_u), np.zeros_like(lam_l), np.zeros(n)
         wake_before[act], used[act] = wake, inflow[act]
-        whole = act.size == n
-        upper = sub_u if whole else _scatter(upper, act, sub_u)
-        lower = sub_l if whole else _scatter(lower, act, sub_l)
+        lam_u[act], ok_u[act], lam_l[act], ok_l[act] = sub_u, val_u, sub_l, val_l
         if not pair.upper_interference:
             break
-        resid = _lower_induced_at_upper(sub_l, pair) - inflow[act]
+        resid = _lower_induced_at_upper(sub_l, x_l, dx_l, pair) - inflow[act]
         change[act] = np.abs(resid)
         going = np.abs(resid) >= interference_tol if passes is None else np.ones(act.size, bool)
         if not going.any():
@@ -227,33 +258,74 @@ def _solve_pair(pair, collective_upper, collective_lower, climb_ratio, from_lowe
         act, step, resid = act[going], step[going], resid[going]
         prev_inflow[act], prev_resid[act] = inflow[act], resid
         inflow[act] = inflow[act] + step
+    # each point's sections at its last pass (the annulus roots' own evaluation, once per point)
+    upper = solution_at(up, theta_u, climb_u, used[:, None], lam_u, ok_u, **bemt_options)
+    lower = solution_at(lo, theta_l, climb_l, wake_before, lam_l, ok_l, **bemt_options)
     return CoaxialBEMTSolution(pair, upper, lower,
                                upper.collective - lower.collective,
                                upper.torque_coefficient - _lower_torque_on_upper(lower, pair),
                                change < max(interference_tol, 1e-10), inflow, change), slope_out
 
 
-def _upper_wake_at_lower(upper: AxialBEMTSolution, pair: CoaxialPair, x_lower: np.ndarray) -> np.ndarray:
-    """Extra inflow ratio (on the lower rotor's Omega R) at the lower stations, (n_points, n_x)."""
+#: Bracket half-width of the extrapolated induced inflows (third pass on): this fraction of the change
+#: the extrapolation predicts, plus EXTRAPOLATION_FLOOR (about the roots' accuracy, 1.7e-13).
+EXTRAPOLATION_FRACTION = 0.05
+EXTRAPOLATION_FLOOR = 2e-13
+
+
+def _extrapolate(inflow, used, before, upper, lower):
+    """Guesses and bracket half-widths of both rotors' induced inflows at the upper-disk inflow ``inflow``.
+
+    Linear in that inflow through the last two passes (``used``, ``before``; ``upper``, ``lower``:
+    (last, before last) induced inflows, (n_points, n_elements)).
+    """
+    step = used - before
+    w = np.where(step != 0.0, (inflow - used) / np.where(step != 0.0, step, 1.0), 0.0)[:, None]
+    out = []
+    for last, prior in (upper, lower):
+        change = w * (last - prior)
+        out += [last + change, EXTRAPOLATION_FRACTION * np.abs(change) + EXTRAPOLATION_FLOOR]
+    return tuple(out)
+
+
+def _upper_wake_at_lower(induced: np.ndarray, x_upper: np.ndarray, pair: CoaxialPair,
+                         x_lower: np.ndarray) -> np.ndarray:
+    """Extra inflow ratio (on the lower rotor's Omega R) at the lower stations, (n_points, n_x).
+
+    ``induced`` (n_points, n_upper): the upper rotor's induced inflow at its stations ``x_upper``.
+    """
     f = pair.wake_contraction
     up, lo = pair.upper, pair.lower
     x_up = x_lower * np.sqrt(f) * lo.radius / up.radius      # upper station feeding each lower station
     inside = x_up <= 1.0
-    wake = np.stack([np.interp(x_up, upper.x, row) for row in upper.induced])
+    wake = _interp_rows(x_up, x_upper, induced)
     wake = np.maximum(wake, 0.0) * f * up.tip_speed / lo.tip_speed
     return np.where(inside, wake, 0.0)
 
 
-def _lower_induced_at_upper(lower: AxialBEMTSolution, pair: CoaxialPair) -> np.ndarray:
+def _interp_rows(x, xp, fp):
+    """``np.interp(x, xp, row)`` for every row of ``fp`` (n_rows, n_xp) at once (its formula, ends held)."""
+    j = np.searchsorted(xp, x, side="right") - 1
+    inner = (j >= 0) & (j < xp.size - 1)
+    jj = np.clip(j, 0, xp.size - 2)
+    slope = (fp[:, jj + 1] - fp[:, jj]) / (xp[jj + 1] - xp[jj])
+    out = slope * (x - xp[jj]) + fp[:, jj]
+    at_node = inner & (x == xp[jj])
+    out = np.where(at_node, fp[:, jj], out)
+    return np.where(inner, out, np.where(j < 0, fp[:, :1], fp[:, -1:]))
+
+
+def _lower_induced_at_upper(induced: np.ndarray, x: np.ndarray, dx: np.ndarray, pair: CoaxialPair) -> np.ndarray:
     """Mean induced inflow of the lower rotor felt at the upper disk (upper Omega R), (n_points,).
 
-    The lower rotor's own induced inflow, area-averaged over its disk, is
+    ``induced`` (n_points, n_lower): the lower rotor's induced inflow at its stations ``x``
+    (widths ``dx``). Its own induced inflow, area-averaged over its disk, is
     carried upstream by the on-axis decay of an actuator disk,
     v(z)/v_0 = 1 - z/sqrt(z^2 + R^2) at a distance z ahead of it (Leishman,
     2nd ed., §2.8 / eq. 2.93 reflected upstream), applied uniformly.
     """
     up, lo = pair.upper, pair.lower
-    mean = 2.0 * (lower.induced * lower.x) @ lower.dx / (1.0 - lo.root_cutout**2)
+    mean = 2.0 * (induced * x) @ dx / (1.0 - lo.root_cutout**2)
     s = pair.spacing / lo.radius
     return np.maximum(mean, 0.0) * (1.0 - s / np.hypot(s, 1.0)) * lo.tip_speed / up.tip_speed
 
@@ -307,7 +379,7 @@ def torque_balanced_coaxial(pair: CoaxialPair, collective_mean, climb_ratio=0.0,
     options = ({"iterations": ROOT_HALVINGS, "root_method": "anderson-bjorck", **bemt_options} if warm_start
                else bemt_options)
 
-    def torque(delta, idx):
+    def evaluate(delta, idx):
         from_lower, initial, slope, width = warm.predict(delta, idx)
         if not warm_start:
             from_lower, initial, slope, width = (None if initial is None else warm.inflow[0, idx]), None, None, None
@@ -315,7 +387,12 @@ def torque_balanced_coaxial(pair: CoaxialPair, collective_mean, climb_ratio=0.0,
         s, slope_new = _solve_pair(pair, m + 0.5 * delta, m - 0.5 * delta, climb[idx], from_lower, None, 1e-12,
                                    initial, slope, options, width, warm_start)
         warm.store(delta, idx, s, slope_new)
-        return s, s.torque_residual
+        return s
+
+    # a point's evaluation at a differential collective it has been evaluated at already (the clipped
+    # steps of a point that runs away return to the same iterates) is that evaluation (warm_start)
+    torque = _Recall(evaluate, mean.size) if warm_start else (lambda d, i, recall=None: (
+        lambda s: (s, s.torque_residual))(evaluate(d, i)))
 
     every = np.arange(mean.size)
     d0, d1 = np.zeros_like(mean), np.full_like(mean, np.radians(1.0))
@@ -327,6 +404,8 @@ def torque_balanced_coaxial(pair: CoaxialPair, collective_mean, climb_ratio=0.0,
         near = np.flatnonzero(physical)[np.argmin(np.abs(mean[:, None] - mean[physical][None, :]), axis=1)]
         again = np.flatnonzero(fighting)
         start = d1[near][again]
+        if warm_start:    # the restart's evaluations start from the nearest physical point's last one
+            warm.adopt(again, near[again])
         part, d1_again, r1_again, stalled_again = _secant(torque, again, start, start + np.radians(0.5), tol,
                                                           max_iter)
         sol = _scatter(sol, again, part)
@@ -357,6 +436,77 @@ def torque_balanced_coaxial(pair: CoaxialPair, collective_mean, climb_ratio=0.0,
                                sol.upper_inflow_from_lower, sol.interference_change, failure)
 
 
+class _Recall:
+    """``torque(delta, idx, recall)`` of the balance, recalling evaluations at a delta already tried.
+
+    ``evaluate(delta, idx) -> CoaxialBEMTSolution``; a point marked in ``recall`` (its secant
+    step was clipped: the steps of a point that runs away return, 5 deg back, to an iterate
+    already tried) whose ``delta`` is within :data:`RECALL_TOL` of one it was evaluated at gets
+    that evaluation's solution instead of a new one (the same equations at the same delta).
+    Only clipped steps: near zero thrust an evaluation can depend on its start (a flat annulus
+    balance), and an unclipped step back to a delta already tried is re-evaluated as before.
+    """
+
+    def __init__(self, evaluate, n: int):
+        self._evaluate = evaluate
+        self._seen = [[] for _ in range(n)]       # per point: (delta, solution, row)
+
+    def __call__(self, delta, idx, recall=None):
+        delta = np.asarray(delta, float)
+        ask = np.zeros(idx.size, bool) if recall is None else recall
+        found = [next(((sol, row) for d, sol, row in self._seen[i] if abs(d - di) <= RECALL_TOL), None) if a
+                 else None for i, di, a in zip(idx, delta, ask)]
+        new = np.array([f is None for f in found], bool)
+        if new.all():
+            out = self._evaluate(delta, idx)
+            self._remember(delta, idx, out)
+            return out, out.torque_residual
+        pieces, order = [], []
+        if new.any():
+            part = self._evaluate(delta[new], idx[new])
+            self._remember(delta[new], idx[new], part)
+            pieces.append(part)
+            order.extend(np.flatnonzero(new))
+        for k in np.flatnonzero(~new):
+            sol, row = found[k]
+            pieces.append(_take(sol, np.array([row])))
+            order.append(k)
+        out = _take(_concatenate(pieces), np.argsort(np.array(order)))
+        return out, out.torque_residual
+
+    def _remember(self, delta, idx, sol):
+        for row, (i, d) in enumerate(zip(idx, delta)):
+            self._seen[i].append((float(d), sol, row))
+
+
+#: Differential collectives [rad] this close are the same iterate (:class:`_Recall`).
+RECALL_TOL = 1e-13
+
+
+def _take(sol, rows: np.ndarray):
+    """The points ``rows`` of a Coaxial or Axial BEMT solution."""
+    if isinstance(sol, CoaxialBEMTSolution):
+        arrays = ("differential_collective", "torque_residual", "converged", "upper_inflow_from_lower",
+                  "interference_change")
+        return replace(sol, upper=_take(sol.upper, rows), lower=_take(sol.lower, rows),
+                       **{k: np.asarray(getattr(sol, k))[rows] for k in arrays})
+    return replace(sol, **{f.name: np.asarray(getattr(sol, f.name))[rows]
+                           for f in fields(sol) if f.name not in ("x", "dx")})
+
+
+def _concatenate(sols):
+    """Coaxial or Axial BEMT solutions of several batches as one (points in the order given)."""
+    first = sols[0]
+    if isinstance(first, CoaxialBEMTSolution):
+        arrays = ("differential_collective", "torque_residual", "converged", "upper_inflow_from_lower",
+                  "interference_change")
+        return replace(first, upper=_concatenate([s.upper for s in sols]),
+                       lower=_concatenate([s.lower for s in sols]),
+                       **{k: np.concatenate([np.atleast_1d(getattr(s, k)) for s in sols]) for k in arrays})
+    return replace(first, **{f.name: np.concatenate([getattr(s, f.name) for s in sols])
+                             for f in fields(first) if f.name not in ("x", "dx")})
+
+
 class _Warm:
     """Warm starts of the torque balance's evaluations, per point (see :func:`torque_balanced_coaxial`)."""
 
@@ -378,10 +528,22 @@ class _Warm:
         inflow = self.inflow[0, idx] + w * (self.inflow[0, idx] - self.inflow[1, idx])
         upper = self.upper[0, idx] + w[:, None] * (self.upper[0, idx] - self.upper[1, idx])
         lower = self.lower[0, idx] + w[:, None] * (self.lower[0, idx] - self.lower[1, idx])
-        # bracket half-width about the guess: GUESS_WIDTH about an extrapolation; without one each
-        # rotor's collective has moved by |delta - d1|/2 and an annulus's lambda_i by less than x times that
-        width = GUESS_WIDTH + np.where(two, 0.0, 0.75 * np.abs(delta - d1))
+        change_u = w[:, None] * (self.upper[0, idx] - self.upper[1, idx])
+        change_l = w[:, None] * (self.lower[0, idx] - self.lower[1, idx])
+        # bracket half-width about the guess: about an extrapolation PREDICTION_FRACTION of the change
+        # it predicts plus PREDICTION_FLOOR; without one GUESS_WIDTH plus, as each rotor's collective
+        # has moved by |delta - d1|/2 and an annulus's lambda_i by less than x times that, 0.75 |delta - d1|
+        one = (GUESS_WIDTH + 0.75 * np.abs(delta - d1))[:, None]
+        width = tuple(np.where(two[:, None], PREDICTION_FRACTION * np.abs(c) + PREDICTION_FLOOR, one)
+                      for c in (change_u, change_l))
         return np.maximum(inflow, 0.0), (upper, lower), self.slope[idx], width
+
+    def adopt(self, idx, source):
+        """Points ``idx`` start over from the last evaluation of the points ``source`` (one evaluation known)."""
+        for arr in (self.delta, self.inflow, self.upper, self.lower):
+            arr[:, idx] = arr[0, source][None]
+        self.count[idx] = 1
+        self.slope[idx] = self.slope[source]
 
     def store(self, delta, idx, sol, slope):
         if self.upper is None:
@@ -447,10 +609,11 @@ def _secant(torque, idx, d0, d1, tol, max_iter):
         dr, dd = r1[active] - r0[active], d1[active] - d0[active]
         ok = (dr != 0.0) & (dd != 0.0)
         step = np.where(ok, -r1[active] * dd / np.where(ok, dr, 1.0), 0.0)
+        clipped = np.abs(step) > np.radians(5.0)
         step = np.clip(step, -np.radians(5.0), np.radians(5.0))
         d0[active], r0[active] = d1[active], r1[active]
         d1[active] = d1[active] + step
-        part, r = torque(d1[active], idx[active])
+        part, r = torque(d1[active], idx[active], clipped)
         sol = part if active.size == idx.size else _scatter(sol, active, part)
         r1[active] = r
         # an improvement by round-off only (a step back to a differential collective already tried,
