@@ -59,7 +59,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="the first 6 s of flight, one repeat")
     ap.add_argument("--repeats", type=int, default=None)
-    ap.add_argument("--steps", nargs="+", default=["exponential:0.2", "exponential2:0.2", "exponential2:0.4"],
+    ap.add_argument("--steps", nargs="+", default=["exponential:0.2", "exponential2:0.2", "exponential2:0.4",
+                                                   "exponential2:0.5"],
                     help="METHOD:STEP runs of the exponential methods (exponential, exponential2) [s]")
     args = ap.parse_args()
     repeats = args.repeats or 1

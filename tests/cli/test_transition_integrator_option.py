@@ -31,9 +31,9 @@ def test_bad_step_is_exit_2_naming_the_option(step, capsys):
 
 
 def test_second_order_exponential_transition_reaches_the_cruise_trim(capsys):
-    """--integrator exponential2 at its default 0.4 s step flies to the cruise trim and names the method."""
+    """--integrator exponential2 at its default 0.5 s step flies to the cruise trim and names the method."""
     code, out, err = _run(["transition", "tiltrotor-uav", "--integrator", "exponential2", "--json"], capsys)
     assert code == 0, err
     s = json.loads(out)
-    assert s["converged"] and s["integrator"] == "exponential2" and s["step_s"] == 0.4
+    assert s["converged"] and s["integrator"] == "exponential2" and s["step_s"] == 0.5
     assert s["final_speed_m_s"] == pytest.approx(18.0, abs=0.01)

@@ -162,8 +162,7 @@ def test_chord_warm_start_finds_the_same_root(heli):
 
 def test_speculative_rotor_newton_finds_the_same_root_in_fewer_calls(heli):
     """rotor_newton='speculative' (trial point and Jacobian columns in one batch): the derivatives equal the
-    sequential Newton's to 1e-12 of their scale (the same iterates), in fewer vehicle evaluations; the loads
-    of the solution row of a batch are those of a one-row call (Vehicle.loads_row)."""
+    sequential Newton's to 1e-12 of their scale (the same iterates), in fewer vehicle evaluations."""
     from tiltrotor.flight.vehicle import Vehicle
 
     m, rng = heli.model, np.random.default_rng(2)

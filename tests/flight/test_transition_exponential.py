@@ -132,17 +132,17 @@ def test_unknown_integrator_is_an_input_error(uav, schedule):
 
 
 @pytest.mark.parametrize("step, tol", [(0.2, {"speed": 0.015, "pitch_deg": 0.11, "altitude": 0.013}),
-                                       (0.4, {"speed": 0.045, "pitch_deg": 0.33, "altitude": 0.05})],
-                         ids=["0.2s", "0.4s"])
+                                       (0.5, {"speed": 0.05, "pitch_deg": 0.35, "altitude": 0.04})],
+                         ids=["0.2s", "0.5s"])
 def test_second_order_exponential_transition_matches_runge_kutta(uav, schedule, reference, step, tol):
     """The full transition by the second-order exponential method (``method='exponential2'``) at 0.2 s and at
-    its CLI default 0.4 s against classical Runge-Kutta at 0.025 s, at the exponential run's output times.
+    its CLI default 0.5 s against classical Runge-Kutta at 0.025 s, at the exponential run's output times.
 
-    Measured (largest over the time history of speed, pitch, altitude): 0.1 s: 2.7e-3 m/s, 0.021 deg,
-    2.1e-3 m; 0.2 s: 9.4e-3 m/s, 0.072 deg, 8.5e-3 m; 0.4 s: 2.9e-2 m/s, 0.22 deg, 3.4e-2 m (second order:
-    the pitch peaks where the nacelles pass the 75 deg schedule point, t = 23.2 s, where the pitch rate turns
-    from -0.9 to +0.8 deg/s in 0.2 s; without the restart of the history there, 0.12 and 0.41 deg).
-    Tolerances 1.5 times these.
+    Measured on the rotor-speed schedule (largest over the time history of speed, pitch, altitude): 0.1 s:
+    2.3e-3 m/s, 0.017 deg, 1.0e-3 m; 0.2 s: 8.2e-3 m/s, 0.061 deg, 4.9e-3 m; 0.4 s: 2.7e-2 m/s, 0.178 deg,
+    1.4e-2 m; 0.5 s: 3.2e-2 m/s, 0.234 deg, 2.6e-2 m (second order; the pitch peaks where the nacelles pass
+    the 75 deg schedule point, t = 23.2 s, where the pitch rate turns from -0.9 to +0.8 deg/s in 0.2 s).
+    Tolerances 1.5-2.7 times these.
     """
     r = tr.fly_transition(uav, "cruise", schedule=schedule, step=step, method="exponential2", record=step)
     assert r.converged and r.summary()["integrator"] == "exponential2"

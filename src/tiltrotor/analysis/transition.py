@@ -464,6 +464,9 @@ class _ExponentialStepper:
         sch = self.loop.schedule
         x, u = sch.x_trim[k], np.asarray(sch.u_trim[k], float)
         inertia = sch.inertia_at(sch.nacelle[k])
+        # the rotor solve from this trim's rotor states (fly_transition sets its own start afterwards)
+        sch.model.rotor_guess = np.asarray(sch.trims[k].unknowns, float)[4 + 2:].copy()
+        sch.model._warm_guess = None
 
         def xdot(du):
             uu = u.copy()

@@ -23,11 +23,11 @@ _HELP = ("Fly the transition from the hover trim to the cruise trim (--to cruise
          "angles deg, power W. Exit code 3 when a trim of the schedule fails, the aircraft departs or does not "
          "reach the end trim. --integrator exponential (first order) or exponential2 (second order; both one "
          "rotor solve per step with the schedule's closed-loop Jacobians; docs/uav-flight.md) run 20-60 times "
-         "faster, at their default steps 0.2 s and 0.4 s, than the default classical Runge-Kutta at 0.05 s. "
+         "faster, at their default steps 0.2 s and 0.5 s, than the default classical Runge-Kutta at 0.05 s. "
          + MODEL_HELP)
 
 #: the default step of each integrator [s] (docs/uav-flight.md, the transition's step convergence)
-DEFAULT_STEP = {"rk4": 0.05, "exponential": 0.2, "exponential2": 0.4}
+DEFAULT_STEP = {"rk4": 0.05, "exponential": 0.2, "exponential2": 0.5}
 #: the integrators' names in the printout
 INTEGRATOR_NAMES = {"rk4": "RK4", "exponential": "exponential Euler", "exponential2": "exponential Adams-Bashforth 2"}
 #: the largest step accepted [s]
@@ -47,7 +47,7 @@ MAX_STEP = 1.0
               help="Classical Runge-Kutta (4 rotor solves per step), exponential Euler with the schedule's "
                    "closed-loop Jacobians (1 per step) or its second-order multistep form (1 per step).")
 @click.option("--step", type=float, default=None,
-              help="Integration step [s], 0 < S <= 1 (default 0.05 for rk4, 0.2 for exponential, 0.4 for "
+              help="Integration step [s], 0 < S <= 1 (default 0.05 for rk4, 0.2 for exponential, 0.5 for "
                    "exponential2).")
 @set_option
 def transition_cmd(model, to, as_json, out, integrator, step, overrides) -> None:

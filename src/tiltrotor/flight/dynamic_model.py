@@ -438,7 +438,6 @@ class FlightDynamicsModel:
         flap_rates = self._flap_rates(x, u)
         harmonics = self._inflow_harmonics(x)
         last = {}
-        speculative = self.rotor_newton != "sequential"
 
         def fun(zb):
             batch = np.repeat(full[None], zb.shape[0], 0)
@@ -446,13 +445,10 @@ class FlightDynamicsModel:
             out = self.vehicle.loads(np.repeat(controls, zb.shape[0], 0), batch, v_air[None], mast, roll=x[6],
                                      pitch=x[7], body_rates=rates[None], gravity=False,
                                      body_accelerations=body_accelerations, flap_rates=flap_rates,
-                                     inflow_harmonics=harmonics, airframe=speculative or zb.shape[0] == 1)
+                                     inflow_harmonics=harmonics, airframe=zb.shape[0] == 1)
             if zb.shape[0] == 1:
-                last["z"], last["loads"], last["row"] = zb[0].copy(), out, None
-            elif speculative:
-                # the speculative Newton may end at the first row of a batch (its trial point, the Jacobian
-                # columns after it): keep the batch, that row taken below
-                last["z"], last["loads"], last["row"] = zb[0].copy(), out, 0
+                # a one-row call (the airframe included) may be the solution: its loads, to reuse
+                last["z"], last["loads"] = zb[0].copy(), out
             return self._free_residual(out, free, flap_rates is not None)
 
         names = [self.rotor_names[k] for k in free]
@@ -480,8 +476,6 @@ class FlightDynamicsModel:
         full[free] = z
         # Newton's last evaluation is at the solution (same arguments, one row): the loads there, to reuse
         loads = last["loads"] if "z" in last and np.array_equal(last["z"], z) else None
-        if loads is not None and last.get("row") is not None:
-            loads = self.vehicle.loads_row(loads, last["row"])
         if self.warm_start:
             self._warm_guess = (self.rotor_guess.tobytes(), full.copy())
             self._last_solve = (key, (full.copy(), None if loads is None else dict(loads)))

@@ -430,21 +430,6 @@ class Vehicle:
             out["flap_accel"] = np.concatenate([r["flap_accel"] for r in rotors], axis=-1)
         return out
 
-    @staticmethod
-    def loads_row(out: dict, i: int) -> dict:
-        """Row ``i`` of a :meth:`loads` result as the result of a one-row batch (the same keys and shapes).
-
-        ``components`` (name -> force, moment of the first row) comes from ``component_rows``; needs a
-        result computed with ``airframe=True`` for the airframe's share.
-        """
-        sl = slice(i, i + 1)
-        row = {k: out[k][sl] for k in ("residual", "force", "moment", "power", "v_body", "rotor_residual",
-                                       "flap_accel") if k in out}
-        row["rotors"] = [{k: v[sl] for k, v in r.items()} for r in out["rotors"]]
-        row["component_rows"] = {n: (f[sl], m[sl]) for n, (f, m) in out["component_rows"].items()}
-        row["components"] = {n: (f[i], m[i]) for n, (f, m) in out["component_rows"].items()}
-        return row
-
     def _component_loads(self, cpt, v_air, mast_angle, wake_speed, axis, cg, deflection=None):
         """Component force and moment about the c.g. for a batch (B, 3); ``deflection`` (B,) of its control surface."""
         frac = getattr(cpt, "slipstream_fraction", 0.0) if self.rotor_download else 0.0
