@@ -12,6 +12,9 @@ import numpy as np
 
 #: the report's short transition: commanded acceleration [m/s^2] and flight after the ramp [s]
 REPORT_ACCELERATION, REPORT_SETTLE = 1.5, 8.0
+#: its integrator and step [s]: the second-order exponential method (docs/uav-flight.md section 5: at 0.2 s
+#: within 8e-3 m/s and 0.06 deg of the converged Runge-Kutta run, 15 times faster than RK4 at 0.05 s)
+REPORT_METHOD, REPORT_STEP = "exponential2", 0.2
 CORRIDOR_MAST_ANGLES_DEG = tuple(np.arange(0.0, 90.0 + 1e-9, 30.0))
 CORRIDOR_SPEEDS = tuple(np.arange(0.0, 24.0 + 1e-9, 4.0))
 
@@ -34,7 +37,8 @@ def _section(aircraft, out) -> str:
     from tiltrotor.report.html_parts import Finding, img, section, table
     from tiltrotor.report.transition_figures import transition_corridor_path, transition_time_histories
 
-    res = fly_transition(aircraft, "cruise", acceleration=REPORT_ACCELERATION, settle=REPORT_SETTLE)
+    res = fly_transition(aircraft, "cruise", acceleration=REPORT_ACCELERATION, settle=REPORT_SETTLE,
+                         method=REPORT_METHOD, step=REPORT_STEP, record=REPORT_STEP)
     s = res.summary()
     transition_time_histories(res, out / "transition.png")
     corridor = conversion_corridor(aircraft, trim_aircraft, mast_angles_deg=CORRIDOR_MAST_ANGLES_DEG,
@@ -56,7 +60,8 @@ def _section(aircraft, out) -> str:
             "schedule below, gains interpolated), the nacelle driven by a rate-limited servo "
             f"({np.degrees(res.limits['nacelle_rate']):g} deg/s) and every pilot control saturated at the model's "
             f"limits; commanded speed ramp {REPORT_ACCELERATION:g} m/s^2, rotor speed on the model file's "
-            "schedule over the nacelle angle (docs/uav-flight.md, section 5).</p>"
+            f"schedule over the nacelle angle; integrated by the second-order exponential method at "
+            f"{REPORT_STEP:g} s (docs/uav-flight.md, section 5).</p>"
             + table(["quantity", "value"], rows)
             + table(["mast angle [deg]", "speed [m/s]", "trim power [W]", "trim pitch [deg]",
                      "fastest closed-loop root [1/s]"], pts, significant=True)
