@@ -112,7 +112,8 @@ def main() -> None:
     calls = 4 * int(np.ceil(flown / 0.05))
     print(f"  one closed-loop derivatives call: {best * 1e3:.3f} ms; {calls} calls = {calls * best:.2f} s, "
           f"{calls * best / t_run:.0%} of the flight's wall time")
-    print(f"  for {GOAL:g} x real time a call must take {0.05 / 4 / GOAL * 1e3:.3f} ms at this step")
+    print(f"  (for {GOAL:g} x real time by RK4 at 0.05 s a call would have to take {0.05 / 4 / GOAL * 1e3:.3f} ms; "
+          "the exponential methods make one call per step)")
 
 
 if __name__ == "__main__":
